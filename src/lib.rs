@@ -1,0 +1,9 @@
+//! InterFaceRays: interaction-preserving retargeting of human–furniture motion
+//! (Jin, Lee, Lee — InterFaceRays + Interaction Intensity Weights).
+//!
+//! The core (`skeleton`, `scene`, `sensing`) is pure and synchronous; pictures live in `render`.
+
+pub mod render;
+pub mod scene;
+pub mod sensing;
+pub mod skeleton;

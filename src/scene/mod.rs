@@ -1,0 +1,342 @@
+//! Furniture scenes: labelled triangle meshes plus the implicit ground plane y = 0, one BVH,
+//! and the geometric queries the sensors are built from (`cast_ray`, `closest_point`,
+//! `sphere_contact`). Pure and synchronous.
+
+mod error;
+pub mod geom;
+mod hash;
+pub mod import;
+pub mod label;
+pub mod mesh;
+
+pub use error::SceneError;
+pub use hash::SceneId;
+pub use label::{LABEL_COUNT, Label, UnknownLabel};
+pub use mesh::Mesh;
+
+use glam::{Vec3, Vec3A};
+use obvhs::{
+    BvhBuildParams,
+    aabb::Aabb,
+    bvh2::{Bvh2, builder::build_bvh2_from_tris},
+    ray::{Ray, RayHit as BvhHit},
+    triangle::Triangle,
+};
+use std::time::Duration;
+
+/// Size limits applied to every scene, wherever it comes from.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct SceneLimits {
+    /// Largest accepted file or upload, in bytes.
+    pub max_bytes: u64,
+    /// Largest accepted triangle count over all meshes.
+    pub max_triangles: usize,
+}
+
+impl Default for SceneLimits {
+    fn default() -> Self {
+        SceneLimits {
+            max_bytes: 64 << 20,
+            max_triangles: 2_000_000,
+        }
+    }
+}
+
+/// What building a scene found that is worth reporting but not fatal.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub struct SceneStats {
+    pub meshes: usize,
+    pub triangles: usize,
+    /// Zero-area or collapsed triangles that were skipped.
+    pub degenerate_skipped: usize,
+}
+
+/// The closest hit of a ray.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct RayHit {
+    /// Distance along the (unit) ray direction.
+    pub t: f32,
+    pub point: Vec3,
+    pub label: Label,
+}
+
+/// The closest surface point to a query point.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SurfacePoint {
+    pub point: Vec3,
+    /// Distance from the query point; 0 below the ground plane.
+    pub distance: f32,
+    pub label: Label,
+}
+
+/// A validated scene with its BVH, built once and then only queried.
+pub struct Scene {
+    meshes: Vec<Mesh>,
+    /// World-space triangles in BVH leaf order, so a leaf's range indexes them directly.
+    tris: Vec<Triangle>,
+    labels: Vec<Label>,
+    bvh: Bvh2,
+    id: SceneId,
+    stats: SceneStats,
+    bounds: Option<(Vec3, Vec3)>,
+}
+
+impl std::fmt::Debug for Scene {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Scene")
+            .field("id", &self.id)
+            .field("stats", &self.stats)
+            .finish_non_exhaustive()
+    }
+}
+
+impl Scene {
+    /// A scene with only the ground plane.
+    pub fn empty() -> Scene {
+        Scene::build("<empty>", Vec::new(), &SceneLimits::default()).expect("empty scene is valid")
+    }
+
+    /// Validate meshes and build the BVH. `source` names the file (or upload) in errors.
+    /// Non-finite vertices, out-of-range indices, empty meshes, `null` labels and size
+    /// overruns are errors; degenerate triangles are skipped and counted.
+    pub fn build(
+        source: &str,
+        meshes: Vec<Mesh>,
+        limits: &SceneLimits,
+    ) -> Result<Scene, SceneError> {
+        let total: usize = meshes.iter().map(|m| m.triangles.len()).sum();
+        if total > limits.max_triangles {
+            return Err(SceneError::TooManyTriangles {
+                file: source.to_string(),
+                count: total,
+                limit: limits.max_triangles,
+            });
+        }
+        let mut tris = Vec::with_capacity(total);
+        let mut labels = Vec::with_capacity(total);
+        let mut degenerate = 0;
+        for m in &meshes {
+            validate_mesh(source, m)?;
+            let world: Vec<Vec3A> = m
+                .positions
+                .iter()
+                .map(|&p| m.transform.transform_point3a(p.into()))
+                .collect();
+            if let Some(index) = world.iter().position(|p| !p.is_finite()) {
+                return Err(SceneError::NonFiniteVertex {
+                    file: source.to_string(),
+                    mesh: m.name.clone(),
+                    index,
+                });
+            }
+            for t in &m.triangles {
+                let (a, b, c) = (
+                    world[t[0] as usize],
+                    world[t[1] as usize],
+                    world[t[2] as usize],
+                );
+                if geom::double_area(a, b, c) <= 1e-12 {
+                    degenerate += 1;
+                    continue;
+                }
+                tris.push(Triangle {
+                    v0: a,
+                    v1: b,
+                    v2: c,
+                });
+                labels.push(m.label);
+            }
+        }
+        let id = SceneId::of(&tris, &labels);
+        let bounds = tris.iter().fold(None, |acc: Option<(Vec3, Vec3)>, t| {
+            let (lo, hi) = acc.unwrap_or((Vec3::from(t.v0), Vec3::from(t.v0)));
+            let tmin = Vec3::from(t.v0.min(t.v1).min(t.v2));
+            let tmax = Vec3::from(t.v0.max(t.v1).max(t.v2));
+            Some((lo.min(tmin), hi.max(tmax)))
+        });
+        let (bvh, tris, labels) = if tris.is_empty() {
+            (Bvh2::default(), tris, labels)
+        } else {
+            let mut bvh = build_bvh2_from_tris(
+                &tris,
+                BvhBuildParams::medium_build(),
+                &mut Duration::default(),
+            );
+            // Reorder primitives into leaf order: traversal then reads them contiguously.
+            let order = std::mem::take(&mut bvh.primitive_indices);
+            let tris2: Vec<Triangle> = order.iter().map(|&i| tris[i as usize]).collect();
+            let labels2: Vec<Label> = order.iter().map(|&i| labels[i as usize]).collect();
+            bvh.primitive_indices = (0..order.len() as u32).collect();
+            (bvh, tris2, labels2)
+        };
+        let stats = SceneStats {
+            meshes: meshes.len(),
+            triangles: tris.len(),
+            degenerate_skipped: degenerate,
+        };
+        Ok(Scene {
+            meshes,
+            tris,
+            labels,
+            bvh,
+            id,
+            stats,
+            bounds,
+        })
+    }
+
+    /// Content id: SHA-256 of the canonical triangles and labels.
+    pub fn id(&self) -> &SceneId {
+        &self.id
+    }
+
+    pub fn stats(&self) -> SceneStats {
+        self.stats
+    }
+
+    /// The meshes the scene was built from (for pictures and export).
+    pub fn meshes(&self) -> &[Mesh] {
+        &self.meshes
+    }
+
+    /// World-space triangles with their labels, in BVH order.
+    pub fn triangles(&self) -> impl ExactSizeIterator<Item = ([Vec3; 3], Label)> + '_ {
+        self.tris
+            .iter()
+            .zip(&self.labels)
+            .map(|(t, &l)| ([t.v0.into(), t.v1.into(), t.v2.into()], l))
+    }
+
+    /// Bounding box of the furniture (not the ground); `None` for an empty scene.
+    pub fn bounds(&self) -> Option<(Vec3, Vec3)> {
+        self.bounds
+    }
+
+    /// Whether any furniture triangle carries this label (the ground is always present).
+    pub fn has_label(&self, label: Label) -> bool {
+        label == Label::Ground || self.labels.contains(&label)
+    }
+
+    /// Closest hit of the unbounded ray `origin + t·dir` (t > 0; `dir` unit length) against the
+    /// furniture and the ground plane.
+    #[inline]
+    pub fn cast_ray(&self, origin: Vec3, dir: Vec3) -> Option<RayHit> {
+        let mut best_t = f32::INFINITY;
+        let mut best_label = Label::Null;
+        if dir.y < 0.0 && origin.y >= 0.0 {
+            best_t = -origin.y / dir.y;
+            best_label = Label::Ground;
+        }
+        if !self.tris.is_empty() {
+            let ray = Ray::new(origin.into(), dir.into(), 0.0, best_t);
+            let mut hit = BvhHit::none();
+            if self
+                .bvh
+                .ray_traverse(ray, &mut hit, |ray, id| self.tris[id].intersect(ray))
+                && hit.t < best_t
+            {
+                best_t = hit.t;
+                best_label = self.labels[hit.primitive_id as usize];
+            }
+        }
+        best_t.is_finite().then(|| RayHit {
+            t: best_t,
+            point: origin + dir * best_t,
+            label: best_label,
+        })
+    }
+
+    /// Closest surface point (furniture or ground) within `max_distance` of `p`.
+    #[inline]
+    pub fn closest_point(&self, p: Vec3, max_distance: f32) -> Option<SurfacePoint> {
+        let mut best = None;
+        let mut best_d = max_distance;
+        let ground_d = p.y.max(0.0);
+        if ground_d <= best_d {
+            best_d = ground_d;
+            best = Some(SurfacePoint {
+                point: Vec3::new(p.x, 0.0, p.z),
+                distance: ground_d,
+                label: Label::Ground,
+            });
+        }
+        self.closest_furniture_point(p, best_d).or(best)
+    }
+
+    /// Closest furniture point (ground excluded) strictly nearer than `max_distance`.
+    pub fn closest_furniture_point(&self, p: Vec3, max_distance: f32) -> Option<SurfacePoint> {
+        if self.tris.is_empty() {
+            return None;
+        }
+        let pa = Vec3A::from(p);
+        let mut best_d2 = max_distance * max_distance;
+        let mut best: Option<(Vec3A, Label)> = None;
+        let r = Vec3A::splat(max_distance);
+        let mut query = Aabb::new(pa - r, pa + r);
+        self.bvh.aabb_traverse(query, |bvh, node_index| {
+            let node = &bvh.nodes[node_index as usize];
+            // The box shrinks as closer points are found; skip leaves that no longer reach it.
+            if !node.aabb().intersect_aabb(&query) {
+                return true;
+            }
+            for id in node.first_index..node.first_index + node.prim_count {
+                let t = &self.tris[id as usize];
+                let q = geom::closest_point_on_triangle(pa, t.v0, t.v1, t.v2);
+                let d2 = (q - pa).length_squared();
+                if d2 < best_d2 {
+                    best_d2 = d2;
+                    best = Some((q, self.labels[id as usize]));
+                    let r = Vec3A::splat(d2.sqrt());
+                    query = Aabb::new(pa - r, pa + r);
+                }
+            }
+            true
+        });
+        best.map(|(q, label)| SurfacePoint {
+            point: q.into(),
+            distance: best_d2.sqrt(),
+            label,
+        })
+    }
+
+    /// What a sphere touches: the closest surface overlapping it, if any.
+    #[inline]
+    pub fn sphere_contact(&self, center: Vec3, radius: f32) -> Option<SurfacePoint> {
+        self.closest_point(center, radius)
+    }
+}
+
+fn validate_mesh(source: &str, m: &Mesh) -> Result<(), SceneError> {
+    if m.label == Label::Null {
+        return Err(SceneError::NullLabel {
+            file: source.to_string(),
+            mesh: m.name.clone(),
+        });
+    }
+    if m.positions.is_empty() || m.triangles.is_empty() {
+        return Err(SceneError::EmptyMesh {
+            file: source.to_string(),
+            mesh: m.name.clone(),
+        });
+    }
+    if let Some(index) = m.positions.iter().position(|p| !p.is_finite()) {
+        return Err(SceneError::NonFiniteVertex {
+            file: source.to_string(),
+            mesh: m.name.clone(),
+            index,
+        });
+    }
+    let n = m.positions.len() as u32;
+    if let Some(index) = m.triangles.iter().position(|t| t.iter().any(|&i| i >= n)) {
+        return Err(SceneError::IndexOutOfRange {
+            file: source.to_string(),
+            mesh: m.name.clone(),
+            triangle: index,
+            vertices: m.positions.len(),
+        });
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests;

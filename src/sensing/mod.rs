@@ -1,0 +1,1 @@
+//! Sensors on a scene around a character: InterFaceRays, contact labels, IIW, baseline sensors.
