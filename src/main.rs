@@ -1,1 +1,38 @@
-fn main() {}
+//! The `interfacerays` command line: a thin dispatcher over `interfacerays::cli`.
+
+use clap::{Parser, Subcommand};
+use interfacerays::cli;
+
+#[derive(Parser)]
+#[command(
+    name = "interfacerays",
+    version,
+    about = "Interaction-preserving motion retargeting onto new furniture"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Print the 540 InterFaceRays (and with a pose: contacts and IIW) for a scene and root.
+    Rays(cli::rays::Args),
+    /// Draw one frame: furniture, skeleton and rays coloured by IIW, top and side views.
+    Render(cli::render::Args),
+}
+
+fn main() -> std::process::ExitCode {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Rays(a) => cli::rays::run(a),
+        Command::Render(a) => cli::render::run(a),
+    };
+    match result {
+        Ok(()) => std::process::ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {e:#}");
+            std::process::ExitCode::FAILURE
+        }
+    }
+}

@@ -1,0 +1,1 @@
+//! Cylinder baseline sensor (NSM / DAFNet): filled in by the baselines work.

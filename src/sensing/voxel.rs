@@ -1,0 +1,1 @@
+//! Voxel baseline sensor (SAMP): filled in by the baselines work.
