@@ -18,9 +18,11 @@ fn eq3_by_hand() {
 
 /// A pose whose hands and feet sit at chosen points, via a hand-built GlobalPose.
 fn pose_with(points: &[(Joint, Vec3)]) -> GlobalPose {
-    let mut g = GlobalPose::default();
     // Park every joint far away, then place the ones the test needs.
-    g.positions = [vec3(50.0, 50.0, 50.0); crate::skeleton::JOINT_COUNT];
+    let mut g = GlobalPose {
+        positions: [vec3(50.0, 50.0, 50.0); crate::skeleton::JOINT_COUNT],
+        ..Default::default()
+    };
     for &(j, p) in points {
         g.positions[j.index()] = p;
     }
