@@ -1,5 +1,6 @@
 use super::*;
 use glam::{Affine3A, Quat, vec3};
+use obvhs::triangle::Triangle;
 
 fn box_scene() -> Scene {
     // A 1 m cube, top at y = 1, centred at z = 3.
@@ -165,4 +166,77 @@ fn empty_scene_is_ground_only() {
     );
     assert!(s.cast_ray(vec3(0., 1., 0.), vec3(1., 0., 0.)).is_none());
     assert!(s.bounds().is_none());
+}
+
+mod properties {
+    use super::*;
+    use proptest::prelude::*;
+
+    fn arb_label() -> impl Strategy<Value = Label> {
+        prop_oneof![Just(Label::Chair), Just(Label::Desk), Just(Label::Bed), Just(Label::Board)]
+    }
+
+    fn arb_mesh() -> impl Strategy<Value = Mesh> {
+        (
+            arb_label(),
+            prop::collection::vec(prop::array::uniform3(-2.0f32..2.0), 3..24),
+            any::<u64>(),
+        )
+            .prop_map(|(label, pts, seed)| {
+                let mut m = Mesh::new("m", label);
+                m.positions = pts.into_iter().map(|p| Vec3::from_array(p) + Vec3::Y * 2.0).collect();
+                let n = m.positions.len() as u64;
+                let mut s = seed;
+                for _ in 0..n {
+                    let mut next = || {
+                        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                        ((s >> 33) % n) as u32
+                    };
+                    m.triangles.push([next(), next(), next()]);
+                }
+                m
+            })
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(64))]
+        /// Every reported hit lies on a triangle of the label it reports, and is the nearest hit.
+        #[test]
+        fn hits_lie_on_triangles_of_their_label(
+            meshes in prop::collection::vec(arb_mesh(), 1..4),
+            origin in prop::array::uniform3(-3.0f32..3.0),
+            dirs in prop::collection::vec(prop::array::uniform3(-1.0f32..1.0), 16),
+        ) {
+            let Ok(scene) = Scene::build("prop", meshes, &SceneLimits::default()) else {
+                // Every triangle was degenerate: an empty mesh list is not what this tests.
+                return Ok(());
+            };
+            let origin = Vec3::from_array(origin) + Vec3::Y * 2.0;
+            let tris: Vec<([Vec3; 3], Label)> = scene.triangles().collect();
+            for d in dirs {
+                let Some(dir) = Vec3::from_array(d).try_normalize() else { continue };
+                // Brute force over all triangles with the same intersection test.
+                let ray = obvhs::ray::Ray::new_inf(origin.into(), dir.into());
+                let nearest = tris
+                    .iter()
+                    .map(|(t, _)| Triangle { v0: t[0].into(), v1: t[1].into(), v2: t[2].into() }.intersect(&ray))
+                    .fold(f32::INFINITY, f32::min);
+                let Some(hit) = scene.cast_ray(origin, dir) else {
+                    prop_assert!(nearest.is_infinite(), "missed a triangle at t = {}", nearest);
+                    continue;
+                };
+                if hit.label == Label::Ground {
+                    prop_assert!(hit.point.y.abs() < 1e-4);
+                    prop_assert!(nearest >= hit.t - 1e-4, "ground reported behind a triangle");
+                    continue;
+                }
+                let on_tri = tris.iter().any(|(t, l)| {
+                    let q = geom::closest_point_on_triangle(hit.point.into(), t[0].into(), t[1].into(), t[2].into());
+                    *l == hit.label && (Vec3::from(q) - hit.point).length() < 1e-3
+                });
+                prop_assert!(on_tri, "hit {:?} not on a {:?} triangle", hit.point, hit.label);
+                prop_assert!((nearest - hit.t).abs() < 1e-4, "nearest {} vs {}", nearest, hit.t);
+            }
+        }
+    }
 }
