@@ -8,3 +8,4 @@ pub mod render;
 pub mod scene;
 pub mod sensing;
 pub mod skeleton;
+pub mod synth;

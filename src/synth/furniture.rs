@@ -1,0 +1,1 @@
+//! Procedural labelled furniture and scene layouts (in progress).
