@@ -173,7 +173,12 @@ mod properties {
     use proptest::prelude::*;
 
     fn arb_label() -> impl Strategy<Value = Label> {
-        prop_oneof![Just(Label::Chair), Just(Label::Desk), Just(Label::Bed), Just(Label::Board)]
+        prop_oneof![
+            Just(Label::Chair),
+            Just(Label::Desk),
+            Just(Label::Bed),
+            Just(Label::Board)
+        ]
     }
 
     fn arb_mesh() -> impl Strategy<Value = Mesh> {
@@ -184,12 +189,17 @@ mod properties {
         )
             .prop_map(|(label, pts, seed)| {
                 let mut m = Mesh::new("m", label);
-                m.positions = pts.into_iter().map(|p| Vec3::from_array(p) + Vec3::Y * 2.0).collect();
+                m.positions = pts
+                    .into_iter()
+                    .map(|p| Vec3::from_array(p) + Vec3::Y * 2.0)
+                    .collect();
                 let n = m.positions.len() as u64;
                 let mut s = seed;
                 for _ in 0..n {
                     let mut next = || {
-                        s = s.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+                        s = s
+                            .wrapping_mul(6364136223846793005)
+                            .wrapping_add(1442695040888963407);
                         ((s >> 33) % n) as u32
                     };
                     m.triangles.push([next(), next(), next()]);

@@ -1,0 +1,181 @@
+use super::curve::GroundPath;
+use super::perform::perform;
+use super::plan::{HandGoal, HandMotion, Plan, RootSegment};
+use crate::scene::{Label, Mesh, Scene, SceneLimits};
+use crate::synth::check::check;
+use glam::{Vec2, Vec3, vec3};
+
+/// A plain chair: seat top at `seat_h`, centred on the origin, 0.46 m square.
+pub(crate) fn chair_scene(seat_h: f32) -> Scene {
+    let mut m = Mesh::new("chair", Label::Chair);
+    m.push_box(vec3(-0.23, seat_h - 0.04, -0.23), vec3(0.23, seat_h, 0.23));
+    for (x, z) in [(-0.2, -0.2), (0.2, -0.2), (-0.2, 0.2), (0.2, 0.2)] {
+        m.push_box(
+            vec3(x - 0.02, 0.0, z - 0.02),
+            vec3(x + 0.02, seat_h - 0.04, z + 0.02),
+        );
+    }
+    Scene::build("chair", vec![m], &SceneLimits::default()).unwrap()
+}
+
+/// Walk in from the front-left, turn, sit with hands on the thighs, stand, walk off.
+pub(crate) fn sit_plan(height: f32, seat_h: f32) -> Plan {
+    let s = height / 1.8;
+    // Clear of the chair's front legs while turning: seat front edge + 0.17 m.
+    let stand = Vec2::new(0.0, 0.23 + 0.17 * s);
+    let start = Vec2::new(-2.0, 2.6);
+    let pelvis_r = 0.15 * height / 1.83;
+    let seat = Vec3::new(0.0, seat_h + pelvis_r - 0.01, -0.02);
+    let mid = stand + Vec2::new(-0.9, 0.5);
+    let walk_in = GroundPath::cubic(start, start.lerp(mid, 0.6), mid, stand);
+    let exit = Vec2::new(2.5, 2.0);
+    let walk_out = GroundPath::cubic(
+        stand,
+        stand + Vec2::new(0.6, 0.2),
+        exit - Vec2::new(0.6, 0.6),
+        exit,
+    );
+    let (_, arrive) = walk_in.at(walk_in.length());
+    let arrive_yaw = arrive.x.atan2(arrive.y);
+    let (_, leave) = walk_out.at(0.0);
+    let leave_yaw = leave.x.atan2(leave.y);
+    let root = vec![
+        RootSegment::Walk {
+            t0: 0.0,
+            t1: 3.5,
+            path: walk_in,
+            ramp: 0.8,
+        },
+        RootSegment::Turn {
+            t0: 3.5,
+            t1: 4.6,
+            at: stand,
+            from: arrive_yaw,
+            to: 0.0,
+        },
+        RootSegment::SitDown {
+            t0: 4.6,
+            t1: 5.9,
+            from: stand,
+            seat,
+            yaw: 0.0,
+        },
+        RootSegment::Sit {
+            t0: 5.9,
+            t1: 9.0,
+            seat,
+            yaw: 0.0,
+        },
+        RootSegment::StandUp {
+            t0: 9.0,
+            t1: 10.3,
+            seat,
+            to: stand,
+            yaw: 0.0,
+        },
+        RootSegment::Turn {
+            t0: 10.3,
+            t1: 11.2,
+            at: stand,
+            from: 0.0,
+            to: leave_yaw,
+        },
+        RootSegment::Walk {
+            t0: 11.2,
+            t1: 14.5,
+            path: walk_out,
+            ramp: 0.8,
+        },
+    ];
+    // Hands on the thighs while seated: a little in front of the hips, above the seat.
+    let lap = |x: f32| HandMotion::Fixed(seat + Vec3::new(x, 0.12 * s, 0.28 * s));
+    let hands = [
+        vec![HandGoal {
+            t0: 4.8,
+            t1: 9.6,
+            blend: 0.8,
+            motion: lap(0.12 * s),
+            touches: None,
+        }],
+        vec![HandGoal {
+            t0: 4.8,
+            t1: 9.6,
+            blend: 0.8,
+            motion: lap(-0.12 * s),
+            touches: None,
+        }],
+    ];
+    Plan {
+        height,
+        fps: 30.0,
+        root,
+        hands,
+        lean: vec![],
+        gaze: vec![],
+        seat_label: Some(Label::Chair),
+    }
+}
+
+#[test]
+fn sitting_on_a_chair_is_plausible() {
+    for (height, seat_h) in [(1.8, 0.45), (1.6, 0.42), (1.92, 0.52)] {
+        let scene = chair_scene(seat_h);
+        let plan = sit_plan(height, seat_h);
+        let clip = perform(&plan);
+        assert_eq!(clip.len(), plan.frame_count());
+        let (report, _) = check(&clip, &scene);
+        assert!(
+            report.failures().is_empty(),
+            "h {height} seat {seat_h}: {:?}\n{report:?}",
+            report.failures()
+        );
+    }
+}
+
+#[test]
+#[ignore]
+fn debug_dump() {
+    use crate::skeleton::{CONTACT_SENSORS, Joint};
+    let scene = chair_scene(0.52);
+    let plan = sit_plan(1.92, 0.52);
+    let clip = perform(&plan);
+    let mut prev: Option<crate::skeleton::GlobalPose> = None;
+    for i in 0..clip.len() {
+        let g = clip.global(i);
+        let mut worst = (0.0f32, "");
+        for s in &CONTACT_SENSORS {
+            if let Some(p) = scene.closest_furniture_point(g.position(s.joint), s.radius(1.8)) {
+                let pen = s.radius(1.8) - p.distance;
+                if pen > worst.0 {
+                    worst = (pen, s.joint.name());
+                }
+            }
+        }
+        let lt = g.position(Joint::LeftToeBase);
+        let rt = g.position(Joint::RightToeBase);
+        let (ls, rs) = prev.map_or((0.0, 0.0), |p| {
+            (
+                (lt - p.position(Joint::LeftToeBase)).with_y(0.0).length() * 30.0,
+                (rt - p.position(Joint::RightToeBase)).with_y(0.0).length() * 30.0,
+            )
+        });
+        println!(
+            "{i:3} {:9} lf {:.2} {:.2} {:.2} hips {:5.2} {:5.2} {:5.2} Lt {:5.3} {:5.2} Rt {:5.3} {:5.2} pen {:.3} {} int {:?}",
+            clip.segments[i],
+            g.position(Joint::LeftFoot).x,
+            g.position(Joint::LeftFoot).y,
+            g.position(Joint::LeftFoot).z,
+            g.position(Joint::Hips).x,
+            g.position(Joint::Hips).y,
+            g.position(Joint::Hips).z,
+            lt.y,
+            ls,
+            rt.y,
+            rs,
+            worst.0,
+            worst.1,
+            clip.intended[i].map(|l| l.map(|l| l.name()).unwrap_or("-"))
+        );
+        prev = Some(g);
+    }
+}
