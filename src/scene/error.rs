@@ -53,4 +53,10 @@ pub enum SceneError {
     NonUtf8 { file: String, what: String },
     #[error("{file}: {message}")]
     Unsupported { file: String, message: String },
+    #[error("{file}: unknown scene format '.{extension}': expected .gltf, .glb or .obj")]
+    UnknownFormat { file: String, extension: String },
+    #[error("{file}: {message}")]
+    InvalidOptions { file: String, message: String },
+    #[error("{file}: node '{node}' has a non-finite or non-affine transform")]
+    BadTransform { file: String, node: String },
 }

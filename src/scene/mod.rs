@@ -3,6 +3,7 @@
 //! `sphere_contact`). Pure and synchronous.
 
 mod error;
+pub mod export;
 pub mod geom;
 mod hash;
 pub mod import;
@@ -49,6 +50,8 @@ pub struct SceneStats {
     pub triangles: usize,
     /// Zero-area or collapsed triangles that were skipped.
     pub degenerate_skipped: usize,
+    /// Non-triangle primitives (points, lines) in the source file that were not imported.
+    pub primitives_skipped: usize,
 }
 
 /// The closest hit of a ray.
@@ -173,6 +176,7 @@ impl Scene {
             meshes: meshes.len(),
             triangles: tris.len(),
             degenerate_skipped: degenerate,
+            primitives_skipped: 0,
         };
         Ok(Scene {
             meshes,

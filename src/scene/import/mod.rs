@@ -1,1 +1,306 @@
-//! File importers (glTF 2.0, Wavefront OBJ). Filled in by the import work.
+//! File importers (glTF 2.0, Wavefront OBJ): parse, label every mesh, convert to metres / Y up,
+//! then hand the meshes to `Scene::build`, which validates them. Import is cold code: clarity
+//! over speed, and every malformed input is a `SceneError` naming the file and the part at fault.
+
+mod gltf;
+mod obj;
+
+use super::{Label, Mesh, Scene, SceneError, SceneLimits};
+use glam::{Affine3A, Mat3, Vec3};
+use std::fmt;
+use std::io::Read;
+use std::path::Path;
+use std::str::FromStr;
+
+/// Length unit of a file's coordinates.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Unit {
+    Metre,
+    Centimetre,
+    Millimetre,
+    Inch,
+}
+
+impl Unit {
+    /// Metres per unit.
+    pub const fn scale(self) -> f32 {
+        match self {
+            Unit::Metre => 1.0,
+            Unit::Centimetre => 0.01,
+            Unit::Millimetre => 0.001,
+            Unit::Inch => 0.0254,
+        }
+    }
+}
+
+/// The text was not a unit name.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown unit '{0}': expected m, cm, mm or in")]
+pub struct UnknownUnit(pub String);
+
+impl FromStr for Unit {
+    type Err = UnknownUnit;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.trim().to_ascii_lowercase().as_str() {
+            "m" | "metre" | "meter" | "metres" | "meters" => Ok(Unit::Metre),
+            "cm" | "centimetre" | "centimeter" | "centimetres" | "centimeters" => {
+                Ok(Unit::Centimetre)
+            }
+            "mm" | "millimetre" | "millimeter" | "millimetres" | "millimeters" => {
+                Ok(Unit::Millimetre)
+            }
+            "in" | "inch" | "inches" => Ok(Unit::Inch),
+            _ => Err(UnknownUnit(s.to_string())),
+        }
+    }
+}
+
+/// Which file axis points up.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum UpAxis {
+    /// Already the scene convention (glTF, most OBJ exporters).
+    #[default]
+    Y,
+    /// CAD / Blender-native convention: (x, y, z) becomes (x, z, −y), which keeps the frame
+    /// right-handed.
+    Z,
+}
+
+/// The text was not an axis name.
+#[derive(Debug, Clone, PartialEq, Eq, thiserror::Error)]
+#[error("unknown up axis '{0}': expected y or z")]
+pub struct UnknownAxis(pub String);
+
+impl FromStr for UpAxis {
+    type Err = UnknownAxis;
+    fn from_str(s: &str) -> Result<Self, Self::Err> {
+        match s.trim() {
+            "y" | "Y" => Ok(UpAxis::Y),
+            "z" | "Z" => Ok(UpAxis::Z),
+            _ => Err(UnknownAxis(s.to_string())),
+        }
+    }
+}
+
+/// How to read a file into the scene's frame (metres, Y up).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ImportOptions {
+    /// Metres per file unit (see [`Unit::scale`]); must be finite and positive.
+    pub scale: f32,
+    pub up_axis: UpAxis,
+    /// Label for every node or object that names none itself.
+    pub label: Option<Label>,
+    pub limits: SceneLimits,
+}
+
+impl Default for ImportOptions {
+    fn default() -> Self {
+        ImportOptions {
+            scale: 1.0,
+            up_axis: UpAxis::Y,
+            label: None,
+            limits: SceneLimits::default(),
+        }
+    }
+}
+
+impl ImportOptions {
+    pub fn with_unit(mut self, unit: Unit) -> Self {
+        self.scale = unit.scale();
+        self
+    }
+
+    pub fn with_up_axis(mut self, up_axis: UpAxis) -> Self {
+        self.up_axis = up_axis;
+        self
+    }
+
+    pub fn with_label(mut self, label: Label) -> Self {
+        self.label = Some(label);
+        self
+    }
+
+    pub fn with_limits(mut self, limits: SceneLimits) -> Self {
+        self.limits = limits;
+        self
+    }
+
+    /// File frame → scene frame: scale, then the axis change. `None` when it is the identity,
+    /// so transforms that need no conversion are kept bit for bit (scene ids stay stable).
+    fn conversion(&self) -> Option<Affine3A> {
+        let axes = match self.up_axis {
+            UpAxis::Y => Mat3::IDENTITY,
+            // Columns are the images of x, y, z: x → x, y → −z, z → y.
+            UpAxis::Z => Mat3::from_cols(Vec3::X, Vec3::NEG_Z, Vec3::Y),
+        };
+        (self.scale != 1.0 || self.up_axis != UpAxis::Y)
+            .then(|| Affine3A::from_mat3(axes * self.scale))
+    }
+}
+
+/// Scene file formats the importers read.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Format {
+    /// glTF 2.0 JSON (`.gltf`), buffers embedded as data: URIs or in files beside it.
+    Gltf,
+    /// Binary glTF 2.0 (`.glb`).
+    Glb,
+    /// Wavefront OBJ (`.obj`); materials are ignored.
+    Obj,
+}
+
+impl Format {
+    pub const fn name(self) -> &'static str {
+        match self {
+            Format::Gltf => "glTF",
+            Format::Glb => "GLB",
+            Format::Obj => "OBJ",
+        }
+    }
+
+    /// From the file extension, case-insensitively.
+    pub fn from_extension(path: &Path) -> Option<Format> {
+        let ext = path.extension()?.to_str()?.to_ascii_lowercase();
+        match ext.as_str() {
+            "gltf" => Some(Format::Gltf),
+            "glb" => Some(Format::Glb),
+            "obj" => Some(Format::Obj),
+            _ => None,
+        }
+    }
+
+    /// From the first bytes, for uploads without a trustworthy name: the GLB magic, a JSON
+    /// object, or an OBJ statement keyword on the first line that is not blank or a comment.
+    pub fn sniff(bytes: &[u8]) -> Option<Format> {
+        if bytes.starts_with(b"glTF") {
+            return Some(Format::Glb);
+        }
+        let text = bytes.strip_prefix(b"\xEF\xBB\xBF").unwrap_or(bytes);
+        let first = text.iter().find(|b| !b.is_ascii_whitespace())?;
+        if *first == b'{' {
+            return Some(Format::Gltf);
+        }
+        const OBJ_KEYWORDS: &[&[u8]] = &[
+            b"v", b"vt", b"vn", b"vp", b"f", b"l", b"p", b"o", b"g", b"s", b"mtllib", b"usemtl",
+        ];
+        text.split(|&b| b == b'\n')
+            .map(|line| line.trim_ascii())
+            .find(|line| !line.is_empty() && !line.starts_with(b"#"))
+            .and_then(|line| line.split(|b| b.is_ascii_whitespace()).next())
+            .filter(|word| OBJ_KEYWORDS.contains(word))
+            .map(|_| Format::Obj)
+    }
+}
+
+impl fmt::Display for Format {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
+    }
+}
+
+/// What an importer hands to `Scene::build`, plus what it skipped.
+struct Imported {
+    meshes: Vec<Mesh>,
+    /// Points and lines primitives (glTF) or point/line elements (OBJ) that were not imported.
+    primitives_skipped: usize,
+}
+
+/// Load a scene file, dispatching on its extension. The size limit is checked before anything
+/// is read; a `.gltf` may reference buffer files next to it (their bytes count towards the
+/// limit too).
+pub fn load_path(path: &Path, opts: &ImportOptions) -> Result<Scene, SceneError> {
+    let file = path.display().to_string();
+    let format = Format::from_extension(path).ok_or_else(|| SceneError::UnknownFormat {
+        file: file.clone(),
+        extension: path
+            .extension()
+            .map(|e| e.to_string_lossy().into_owned())
+            .unwrap_or_default(),
+    })?;
+    let io_err = |e: std::io::Error| SceneError::Io {
+        file: file.clone(),
+        message: e.to_string(),
+    };
+    let handle = std::fs::File::open(path).map_err(io_err)?;
+    let size = handle.metadata().map_err(io_err)?.len();
+    let limit = opts.limits.max_bytes;
+    if size > limit {
+        return Err(SceneError::TooLarge { file, size, limit });
+    }
+    // The file may grow between the check and the read: never read past the limit.
+    let mut bytes = Vec::with_capacity(size as usize);
+    handle
+        .take(limit.saturating_add(1))
+        .read_to_end(&mut bytes)
+        .map_err(io_err)?;
+    if bytes.len() as u64 > limit {
+        return Err(SceneError::TooLarge {
+            file,
+            size: bytes.len() as u64,
+            limit,
+        });
+    }
+    let base = path.parent().unwrap_or(Path::new("."));
+    load(&file, &bytes, format, Some(base), opts)
+}
+
+/// Load an upload held in memory. `name` names it in errors. Nothing is read from the file
+/// system: a glTF whose buffers are external files is refused (data: URIs and GLB are fine).
+pub fn load_bytes(
+    name: &str,
+    bytes: &[u8],
+    format: Format,
+    opts: &ImportOptions,
+) -> Result<Scene, SceneError> {
+    let limit = opts.limits.max_bytes;
+    if bytes.len() as u64 > limit {
+        return Err(SceneError::TooLarge {
+            file: name.to_string(),
+            size: bytes.len() as u64,
+            limit,
+        });
+    }
+    load(name, bytes, format, None, opts)
+}
+
+fn load(
+    file: &str,
+    bytes: &[u8],
+    format: Format,
+    base: Option<&Path>,
+    opts: &ImportOptions,
+) -> Result<Scene, SceneError> {
+    if !(opts.scale.is_finite() && opts.scale > 0.0) {
+        return Err(SceneError::InvalidOptions {
+            file: file.to_string(),
+            message: format!("scale {} is not a finite positive number", opts.scale),
+        });
+    }
+    let imported = match format {
+        Format::Gltf | Format::Glb => gltf::load(file, bytes, base, opts)?,
+        Format::Obj => obj::load(file, bytes, opts)?,
+    };
+    if imported.meshes.is_empty() {
+        return Err(SceneError::NoMeshes {
+            file: file.to_string(),
+        });
+    }
+    let mut scene = Scene::build(file, imported.meshes, &opts.limits)?;
+    scene.stats.primitives_skipped = imported.primitives_skipped;
+    Ok(scene)
+}
+
+/// The label a name implies, or the file-wide fallback, or `MissingLabel` naming `node`.
+fn label_or_fallback(
+    file: &str,
+    node: &str,
+    found: Option<Label>,
+    opts: &ImportOptions,
+) -> Result<Label, SceneError> {
+    found
+        .or(opts.label)
+        .ok_or_else(|| SceneError::MissingLabel {
+            file: file.to_string(),
+            node: node.to_string(),
+        })
+}
