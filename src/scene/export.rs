@@ -157,7 +157,7 @@ fn is_trs(t: &Affine3A) -> bool {
 
 /// GLB container (glTF 2.0 §4.4): header, JSON chunk padded with spaces, BIN chunk padded
 /// with zeros (omitted when empty).
-fn glb_container(json: &[u8], bin: &[u8]) -> io::Result<Vec<u8>> {
+pub(super) fn glb_container(json: &[u8], bin: &[u8]) -> io::Result<Vec<u8>> {
     let pad = |n: usize| (4 - n % 4) % 4;
     let json_len = json.len() + pad(json.len());
     let bin_len = bin.len() + pad(bin.len());
@@ -182,4 +182,114 @@ fn glb_container(json: &[u8], bin: &[u8]) -> io::Result<Vec<u8>> {
 }
 
 #[cfg(test)]
-pub(crate) use glb_container as test_glb_container;
+mod tests {
+    use super::*;
+    use crate::scene::import::{Format, ImportOptions, load_bytes};
+    use crate::scene::{Label, Scene, SceneLimits};
+    use glam::{Quat, Vec3, vec3};
+
+    fn furniture() -> Vec<Mesh> {
+        let chair = Mesh::cuboid(
+            "Chair 1",
+            Label::Chair,
+            vec3(-0.25, 0.4, -0.25),
+            vec3(0.25, 0.45, 0.25),
+        )
+        .with_transform(Affine3A::from_scale_rotation_translation(
+            vec3(1.0, 1.2, 0.9),
+            Quat::from_rotation_y(0.7),
+            vec3(0.3, 0.0, 1.1),
+        ));
+        let desk = Mesh::cuboid(
+            "desk",
+            Label::Desk,
+            vec3(1.0, 0.7, -0.5),
+            vec3(2.0, 0.75, 0.5),
+        );
+        // Sheared: not TRS, so it is written baked.
+        let mut board = Mesh::cuboid(
+            "wall",
+            Label::Board,
+            vec3(-1.0, 0.5, 3.0),
+            vec3(1.0, 2.0, 3.05),
+        );
+        board.transform = Affine3A::from_cols_array(&[
+            1.0, 0.0, 0.0, 0.3, 1.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0, 0.0,
+        ]);
+        vec![chair, desk, board]
+    }
+
+    #[test]
+    fn glb_round_trip_keeps_scene_id_and_hits() {
+        let meshes = furniture();
+        let glb = to_glb_bytes(&meshes).unwrap();
+        let direct = Scene::build("direct", meshes.clone(), &SceneLimits::default()).unwrap();
+        let back = load_bytes("back.glb", &glb, Format::Glb, &ImportOptions::default()).unwrap();
+        assert_eq!(direct.id(), back.id());
+        let names: Vec<&str> = back.meshes().iter().map(|m| m.name.as_str()).collect();
+        assert_eq!(names, ["Chair 1", "desk", "wall"]);
+        for i in -20..=20 {
+            for j in -20..=40 {
+                let (x, z) = (i as f32 * 0.11, j as f32 * 0.09);
+                let o = vec3(x, 5.0, z);
+                assert_eq!(
+                    direct.cast_ray(o, Vec3::NEG_Y),
+                    back.cast_ray(o, Vec3::NEG_Y)
+                );
+                let o = vec3(x, z * 0.5, -2.0);
+                assert_eq!(direct.cast_ray(o, Vec3::Z), back.cast_ray(o, Vec3::Z));
+            }
+        }
+    }
+
+    #[test]
+    fn glb_is_valid_gltf() {
+        let glb = to_glb_bytes(&furniture()).unwrap();
+        assert_eq!(&glb[..4], b"glTF");
+        assert_eq!(
+            u32::from_le_bytes(glb[8..12].try_into().unwrap()) as usize,
+            glb.len()
+        );
+        assert_eq!(glb.len() % 4, 0);
+        // The gltf crate's validator checks indices, required fields and POSITION min/max.
+        let doc = gltf::Gltf::from_slice(&glb).unwrap();
+        assert_eq!(doc.as_json().asset.version, "2.0");
+        let nodes: Vec<_> = doc.nodes().collect();
+        assert_eq!(nodes.len(), 3);
+        let extras: serde_json::Value =
+            serde_json::from_str(nodes[0].extras().as_ref().unwrap().get()).unwrap();
+        assert_eq!(extras["label"], "chair");
+        assert!(matches!(
+            nodes[0].transform(),
+            gltf::scene::Transform::Matrix { .. }
+        ));
+        // Identity and baked transforms are left out (TRS defaults).
+        assert!(matches!(
+            nodes[1].transform(),
+            gltf::scene::Transform::Decomposed { .. }
+        ));
+        let pos = nodes[1]
+            .mesh()
+            .unwrap()
+            .primitives()
+            .next()
+            .unwrap()
+            .get(&gltf::Semantic::Positions)
+            .unwrap();
+        let (min, max) = (pos.min().unwrap(), pos.max().unwrap());
+        assert_eq!(min, serde_json::json!([1.0, 0.7f32, -0.5]));
+        assert_eq!(max, serde_json::json!([2.0, 0.75, 0.5]));
+    }
+
+    #[test]
+    fn empty_and_invalid_input() {
+        let glb = to_glb_bytes(&[]).unwrap();
+        assert!(gltf::Gltf::from_slice(&glb).is_ok());
+        let err = load_bytes("e.glb", &glb, Format::Glb, &ImportOptions::default()).unwrap_err();
+        assert!(matches!(err, crate::scene::SceneError::NoMeshes { .. }));
+        let mut m = Mesh::cuboid("x", Label::Chair, Vec3::ZERO, Vec3::ONE);
+        m.positions[3].y = f32::NAN;
+        let err = to_glb_bytes(&[m]).unwrap_err();
+        assert_eq!(err.kind(), io::ErrorKind::InvalidInput);
+    }
+}

@@ -33,8 +33,7 @@ pub(super) fn load(
     let Gltf { document, blob } =
         Gltf::from_slice_without_validation(bytes).map_err(|e| parse(e.to_string()))?;
     check_position_indices(&document).map_err(parse)?;
-    let document =
-        Document::from_json(document.into_json()).map_err(|e| parse(e.to_string()))?;
+    let document = Document::from_json(document.into_json()).map_err(|e| parse(e.to_string()))?;
     let buffers = load_buffers(file, &document, blob, base, bytes.len() as u64, opts)?;
 
     let mut walk = Walk {
@@ -89,11 +88,11 @@ fn check_position_indices(document: &Document) -> Result<(), String> {
     let json = document.as_json();
     for (m, mesh) in json.meshes.iter().enumerate() {
         for (p, prim) in mesh.primitives.iter().enumerate() {
-            for (semantic, index) in &prim.attributes {
+            for index in prim.attributes.values() {
                 if index.value() >= json.accessors.len() {
                     return Err(format!(
-                        "meshes[{m}].primitives[{p}].attributes[{semantic:?}]: accessor {} does \
-                         not exist ({} accessors)",
+                        "meshes[{m}].primitives[{p}].attributes: accessor {} does not exist \
+                         ({} accessors)",
                         index.value(),
                         json.accessors.len()
                     ));
@@ -119,12 +118,7 @@ fn root_sets(document: &Document) -> Vec<Vec<::gltf::Node<'_>>> {
             is_child[child.index()] = true;
         }
     }
-    vec![
-        document
-            .nodes()
-            .filter(|n| !is_child[n.index()])
-            .collect(),
-    ]
+    vec![document.nodes().filter(|n| !is_child[n.index()]).collect()]
 }
 
 fn load_buffers(
@@ -464,11 +458,14 @@ impl Walk<'_> {
         };
         let tris = match mode {
             Mode::Triangles => {
-                if indices.len() % 3 != 0 {
+                if !indices.len().is_multiple_of(3) {
                     return Err(self.parse_err(
                         name,
                         prim,
-                        format!("{} indices is not a whole number of triangles", indices.len()),
+                        format!(
+                            "{} indices is not a whole number of triangles",
+                            indices.len()
+                        ),
                     ));
                 }
                 indices
@@ -553,5 +550,392 @@ impl Walk<'_> {
             )));
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::super::test_files::Doc;
+    use super::super::{Format, ImportOptions, Unit, load_bytes, load_path};
+    use crate::scene::{Label, Scene, SceneError};
+    use glam::{Quat, Vec3, vec3};
+    use serde_json::{Value, json};
+    use std::f32::consts::FRAC_PI_2;
+
+    fn down(scene: &Scene, x: f32, z: f32) -> (f32, Label) {
+        let hit = scene
+            .cast_ray(vec3(x, 10.0, z), Vec3::NEG_Y)
+            .expect("a downward ray always hits the ground");
+        (hit.point.y, hit.label)
+    }
+
+    /// A chair: parent "Chair" at (1, 0, 2) turned 90° about +Y; child "seat" (no label of its
+    /// own) holds a 0.5 × 0.05 × 0.5 box offset 0.3 m along its parent's +X, 0.45 m up. The
+    /// rotation takes +X to −Z, so the seat centre is at (1, 0.45, 1.7), top at y = 0.475.
+    fn chair_doc(unit: f32) -> (Doc, Value) {
+        let mut doc = Doc::default();
+        let half = vec3(0.25, 0.025, 0.25) * unit;
+        let prim = doc.cuboid(-half, half);
+        let mesh = doc.mesh(Some("cushion"), None, vec![prim]);
+        let q = Quat::from_rotation_y(FRAC_PI_2);
+        let nodes = json!([
+            { "name": "Chair", "translation": [1.0 * unit, 0.0, 2.0 * unit],
+              "rotation": q.to_array(), "children": [1] },
+            { "name": "seat", "mesh": mesh, "translation": [0.3 * unit, 0.45 * unit, 0.0] },
+        ]);
+        (doc, nodes)
+    }
+
+    fn assert_chair(scene: &Scene) {
+        let (y, label) = down(scene, 1.0, 1.7);
+        assert!((y - 0.475).abs() < 1e-5, "seat top at {y}");
+        assert_eq!(label, Label::Chair);
+        // Where the seat would be without the parent's rotation: bare ground.
+        assert_eq!(down(scene, 1.3, 2.0).1, Label::Ground);
+    }
+
+    #[test]
+    fn gltf_file_with_parent_transform_and_data_uri() {
+        let (doc, nodes) = chair_doc(1.0);
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("room.gltf");
+        std::fs::write(&path, serde_json::to_vec(&doc.gltf(nodes)).unwrap()).unwrap();
+        let scene = load_path(&path, &ImportOptions::default()).unwrap();
+        assert_chair(&scene);
+        assert_eq!(scene.meshes()[0].name, "seat");
+        assert_eq!(scene.stats().meshes, 1);
+    }
+
+    #[test]
+    fn glb_file_and_upload_with_parent_transform() {
+        let (doc, nodes) = chair_doc(1.0);
+        let glb = doc.glb(nodes);
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("room.glb");
+        std::fs::write(&path, &glb).unwrap();
+        let from_file = load_path(&path, &ImportOptions::default()).unwrap();
+        assert_chair(&from_file);
+        let upload =
+            load_bytes("upload.glb", &glb, Format::Glb, &ImportOptions::default()).unwrap();
+        assert_chair(&upload);
+        assert_eq!(from_file.id(), upload.id());
+    }
+
+    #[test]
+    fn centimetres_convert_to_metres() {
+        let (doc, nodes) = chair_doc(100.0);
+        let opts = ImportOptions::default().with_unit(Unit::Centimetre);
+        let scene = load_bytes("cm.glb", &doc.glb(nodes), Format::Glb, &opts).unwrap();
+        assert_chair(&scene);
+    }
+
+    #[test]
+    fn z_up_converts_to_y_up() {
+        // A desk top 0.75 m up along +Z, centred 2 m along +Y: in Y-up it is at y = 0.75,
+        // z = −2 ((x, y, z) → (x, z, −y)).
+        let mut doc = Doc::default();
+        let prim = doc.cuboid(vec3(-0.5, 1.5, 0.7), vec3(0.5, 2.5, 0.75));
+        let mesh = doc.mesh(None, None, vec![prim]);
+        let nodes = json!([{ "name": "desk", "mesh": mesh }]);
+        let opts = ImportOptions::default().with_up_axis(super::super::UpAxis::Z);
+        let scene = load_bytes("z.glb", &doc.glb(nodes), Format::Glb, &opts).unwrap();
+        let (y, label) = down(&scene, 0.0, -2.0);
+        assert!((y - 0.75).abs() < 1e-5, "desk top at {y}");
+        assert_eq!(label, Label::Desk);
+        assert_eq!(down(&scene, 0.0, 2.0).1, Label::Ground);
+    }
+
+    fn one_node(
+        node_name: Option<&str>,
+        node_extras: Option<Value>,
+        mesh_name: Option<&str>,
+        mesh_extras: Option<Value>,
+    ) -> Vec<u8> {
+        let mut doc = Doc::default();
+        let prim = doc.cuboid(Vec3::ZERO, Vec3::ONE);
+        let mesh = doc.mesh(mesh_name, mesh_extras, vec![prim]);
+        let mut node = json!({ "mesh": mesh });
+        if let Some(n) = node_name {
+            node["name"] = json!(n);
+        }
+        if let Some(e) = node_extras {
+            node["extras"] = e;
+        }
+        doc.glb(json!([node]))
+    }
+
+    fn label_of(glb: &[u8], opts: &ImportOptions) -> Result<Label, SceneError> {
+        load_bytes("t.glb", glb, Format::Glb, opts).map(|s| s.meshes()[0].label)
+    }
+
+    #[test]
+    fn label_precedence() {
+        let opts = ImportOptions::default().with_label(Label::Bed);
+        let extras = |l: &str| Some(json!({ "label": l, "other": 1 }));
+        // Node extras beat everything, then mesh extras, then node name, then mesh name.
+        let glb = one_node(Some("chair"), extras("board"), Some("desk"), extras("desk"));
+        assert_eq!(label_of(&glb, &opts).unwrap(), Label::Board);
+        let glb = one_node(Some("chair"), None, Some("bed"), extras("desk"));
+        assert_eq!(label_of(&glb, &opts).unwrap(), Label::Desk);
+        let glb = one_node(Some("Chair_01"), None, Some("table"), None);
+        assert_eq!(label_of(&glb, &opts).unwrap(), Label::Chair);
+        let glb = one_node(Some("thing"), None, Some("SM_Table"), None);
+        assert_eq!(label_of(&glb, &opts).unwrap(), Label::Desk);
+        // Extras that are not an object, or have no label, are not ours.
+        let glb = one_node(
+            Some("thing"),
+            Some(json!([1, 2])),
+            None,
+            Some(json!({"x": 1})),
+        );
+        assert_eq!(label_of(&glb, &opts).unwrap(), Label::Bed);
+    }
+
+    #[test]
+    fn label_from_ancestor_name_and_extras() {
+        // "leg_01" under "Chair" (name) and "legs" under a node tagged desk (extras).
+        let mut doc = Doc::default();
+        let leg = doc.cuboid(Vec3::ZERO, vec3(0.05, 0.45, 0.05));
+        let leg = doc.mesh(None, None, vec![leg]);
+        let nodes = json!([
+            { "name": "Chair", "children": [1] },
+            { "name": "group", "children": [2] },
+            { "name": "leg_01", "mesh": leg },
+            { "name": "thing", "extras": { "label": "desk" }, "children": [4] },
+            { "name": "legs", "mesh": leg, "translation": [2.0, 0.0, 0.0] },
+        ]);
+        let scene = load_bytes(
+            "t.glb",
+            &doc.glb(nodes),
+            Format::Glb,
+            &ImportOptions::default(),
+        )
+        .unwrap();
+        let labels: Vec<(&str, Label)> = scene
+            .meshes()
+            .iter()
+            .map(|m| (m.name.as_str(), m.label))
+            .collect();
+        assert!(labels.contains(&("leg_01", Label::Chair)), "{labels:?}");
+        assert!(labels.contains(&("legs", Label::Desk)), "{labels:?}");
+    }
+
+    #[test]
+    fn missing_label_names_the_node() {
+        let glb = one_node(Some("lamp"), None, Some("shade"), None);
+        let err = label_of(&glb, &ImportOptions::default()).unwrap_err();
+        assert!(
+            matches!(&err, SceneError::MissingLabel { node, .. } if node == "lamp"),
+            "{err}"
+        );
+        assert!(err.to_string().starts_with("t.glb: node 'lamp'"), "{err}");
+        // Unnamed node and mesh: named by index.
+        let glb = one_node(None, None, None, None);
+        let err = label_of(&glb, &ImportOptions::default()).unwrap_err();
+        assert!(err.to_string().contains("node[0]"), "{err}");
+        // The file-wide label fills the gap.
+        let opts = ImportOptions::default().with_label(Label::Board);
+        assert_eq!(label_of(&glb, &opts).unwrap(), Label::Board);
+    }
+
+    #[test]
+    fn unknown_extras_label_names_the_node() {
+        let glb = one_node(Some("Chair"), Some(json!({ "label": "sofa" })), None, None);
+        let err = label_of(&glb, &ImportOptions::default()).unwrap_err();
+        assert!(
+            matches!(&err, SceneError::UnknownLabel { node, .. } if node == "Chair"),
+            "{err}"
+        );
+        let msg = err.to_string();
+        assert!(
+            msg.contains("t.glb") && msg.contains("'Chair'") && msg.contains("sofa"),
+            "{msg}"
+        );
+        // A non-string label is as unknown.
+        let glb = one_node(Some("Chair"), None, None, Some(json!({ "label": 3 })));
+        assert!(matches!(
+            label_of(&glb, &ImportOptions::default()),
+            Err(SceneError::UnknownLabel { .. })
+        ));
+    }
+
+    #[test]
+    fn no_triangle_meshes_is_an_error() {
+        let doc = Doc::default();
+        let glb = doc.glb(json!([{ "name": "empty" }]));
+        let err = load_bytes("none.glb", &glb, Format::Glb, &ImportOptions::default()).unwrap_err();
+        assert!(
+            matches!(err, SceneError::NoMeshes { ref file } if file == "none.glb"),
+            "{err}"
+        );
+        // Only lines and points: nothing to import either.
+        let mut doc = Doc::default();
+        let pts = [Vec3::ZERO, Vec3::X, Vec3::Y];
+        let lines = doc.primitive(&pts, None, 1);
+        let points = doc.primitive(&pts, None, 0);
+        let mesh = doc.mesh(None, None, vec![lines, points]);
+        let glb = doc.glb(json!([{ "name": "chair wire", "mesh": mesh }]));
+        let err = load_bytes("wire.glb", &glb, Format::Glb, &ImportOptions::default()).unwrap_err();
+        assert!(matches!(err, SceneError::NoMeshes { .. }), "{err}");
+    }
+
+    #[test]
+    fn strips_fans_and_non_indexed_triangles() {
+        // One unit quad at y = 1 three ways; lines beside them are skipped and counted.
+        let quad = [
+            vec3(0.0, 1.0, 0.0),
+            vec3(1.0, 1.0, 0.0),
+            vec3(0.0, 1.0, 1.0),
+            vec3(1.0, 1.0, 1.0),
+        ];
+        let mut doc = Doc::default();
+        let strip = doc.primitive(&quad, None, 5);
+        let fan_pts = [quad[0], quad[1], quad[3], quad[2]];
+        let fan = doc.primitive(&fan_pts, Some(&[0, 1, 2, 3]), 6);
+        let list = [quad[0], quad[1], quad[3], quad[0], quad[3], quad[2]];
+        let plain = doc.primitive(&list, None, 4);
+        let lines = doc.primitive(&quad, None, 1);
+        let mesh = doc.mesh(Some("bench"), None, vec![strip, fan, plain, lines]);
+        let glb = doc.glb(json!([{ "mesh": mesh }]));
+        let scene = load_bytes("q.glb", &glb, Format::Glb, &ImportOptions::default()).unwrap();
+        let stats = scene.stats();
+        assert_eq!(
+            (stats.meshes, stats.triangles, stats.primitives_skipped),
+            (3, 6, 1)
+        );
+        assert_eq!(scene.meshes()[0].name, "bench (primitive 0)");
+        for m in scene.meshes() {
+            let s = Scene::build("one", vec![m.clone()], &Default::default()).unwrap();
+            // Points off both diagonals: a ray exactly on a shared edge may slip through.
+            for (x, z) in [(0.2, 0.6), (0.8, 0.3), (0.6, 0.1), (0.3, 0.9)] {
+                assert_eq!(
+                    down(&s, x, z),
+                    (1.0, Label::Chair),
+                    "{} at ({x}, {z})",
+                    m.name
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn external_buffers_resolve_for_files_only() {
+        let (doc, nodes) = chair_doc(1.0);
+        let dir = tempfile::tempdir().unwrap();
+        std::fs::create_dir(dir.path().join("bin dir")).unwrap();
+        std::fs::write(dir.path().join("bin dir/chair.bin"), &doc.bin).unwrap();
+        let json = serde_json::to_vec(&doc.gltf_external(nodes, "bin%20dir/chair.bin")).unwrap();
+        let path = dir.path().join("chair.gltf");
+        std::fs::write(&path, &json).unwrap();
+        assert_chair(&load_path(&path, &ImportOptions::default()).unwrap());
+        // An upload may not reach into the file system.
+        let err =
+            load_bytes("up.gltf", &json, Format::Gltf, &ImportOptions::default()).unwrap_err();
+        assert!(matches!(err, SceneError::Unsupported { .. }), "{err}");
+        assert!(err.to_string().contains("up.gltf") && err.to_string().contains("chair.bin"));
+        // External buffers count towards the byte limit.
+        let mut opts = ImportOptions::default();
+        opts.limits.max_bytes = json.len() as u64 + 10;
+        let err = load_path(&path, &opts).unwrap_err();
+        assert!(matches!(err, SceneError::TooLarge { .. }), "{err}");
+    }
+
+    #[test]
+    fn truncated_glb_is_a_parse_error() {
+        let (doc, nodes) = chair_doc(1.0);
+        let glb = doc.glb(nodes);
+        for cut in [0, 4, 11, 12, 30, glb.len() / 2, glb.len() - 1] {
+            let err = load_bytes(
+                "cut.glb",
+                &glb[..cut],
+                Format::Glb,
+                &ImportOptions::default(),
+            )
+            .unwrap_err();
+            assert!(
+                matches!(err, SceneError::Parse { .. }),
+                "cut at {cut}: {err}"
+            );
+            assert!(err.to_string().starts_with("cut.glb: "), "{err}");
+        }
+        // A header declaring fewer bytes than itself.
+        let mut bad = glb.clone();
+        bad[8..12].copy_from_slice(&4u32.to_le_bytes());
+        let err = load_bytes("bad.glb", &bad, Format::Glb, &ImportOptions::default()).unwrap_err();
+        assert!(matches!(err, SceneError::Parse { .. }), "{err}");
+    }
+
+    /// Inputs that pass (or precede) the gltf crate's validation but would make it panic.
+    #[test]
+    fn hostile_documents_are_errors_not_panics() {
+        let (doc, nodes) = chair_doc(1.0);
+        let good = doc.gltf(nodes);
+        type Edit = fn(&mut Value);
+        let cases: Vec<(&str, Edit)> = vec![
+            ("position index", |d| {
+                d["meshes"][0]["primitives"][0]["attributes"]["POSITION"] = json!(99)
+            }),
+            ("zero count", |d| d["accessors"][0]["count"] = json!(0)),
+            ("huge count", |d| {
+                d["accessors"][0]["count"] = json!(u64::MAX / 2)
+            }),
+            ("float indices", |d| {
+                d["accessors"][1]["componentType"] = json!(5126)
+            }),
+            ("vec2 positions", |d| {
+                d["accessors"][0]["type"] = json!("VEC2")
+            }),
+            ("small stride", |d| {
+                d["bufferViews"][0]["byteStride"] = json!(4)
+            }),
+            ("view past buffer", |d| {
+                d["bufferViews"][0]["byteLength"] = json!(1 << 20)
+            }),
+            ("huge view offset", |d| {
+                d["bufferViews"][0]["byteOffset"] = json!(u64::MAX)
+            }),
+            ("accessor offset", |d| {
+                d["accessors"][0]["byteOffset"] = json!(1 << 20)
+            }),
+            ("cycle", |d| d["nodes"][1]["children"] = json!([0])),
+            ("self child", |d| d["nodes"][1]["children"] = json!([1])),
+            ("nan translation", |d| {
+                d["nodes"][0]["translation"] = json!([0.0, 1e39, 0.0])
+            }),
+            ("projective matrix", |d| {
+                d["nodes"][1].as_object_mut().unwrap().remove("translation");
+                d["nodes"][1]["matrix"] = json!([1, 0, 0, 1, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1]);
+            }),
+            ("short buffer", |d| {
+                d["buffers"][0]["byteLength"] = json!(1 << 20)
+            }),
+            ("bad base64", |d| {
+                d["buffers"][0]["uri"] = json!("data:application/octet-stream;base64,@@@")
+            }),
+            ("http buffer", |d| {
+                d["buffers"][0]["uri"] = json!("https://example.com/x.bin")
+            }),
+            ("not gltf", |d| *d = json!({ "hello": 1 })),
+        ];
+        for (what, edit) in cases {
+            let mut d = good.clone();
+            edit(&mut d);
+            let bytes = serde_json::to_vec(&d).unwrap();
+            match load_bytes("evil.gltf", &bytes, Format::Gltf, &ImportOptions::default()) {
+                Ok(_) => panic!("{what}: accepted"),
+                Err(e) => assert!(e.to_string().starts_with("evil.gltf: "), "{what}: {e}"),
+            }
+        }
+        let err = load_bytes(
+            "junk.gltf",
+            b"{ not json",
+            Format::Gltf,
+            &ImportOptions::default(),
+        )
+        .unwrap_err();
+        assert!(
+            matches!(err, SceneError::Parse { format: "glTF", .. }),
+            "{err}"
+        );
     }
 }

@@ -304,3 +304,260 @@ fn label_or_fallback(
             node: node.to_string(),
         })
 }
+
+/// Builders for the test files: glTF documents with embedded or GLB buffers.
+#[cfg(test)]
+pub(crate) mod test_files {
+    use glam::Vec3;
+    use serde_json::{Value, json};
+
+    pub fn base64(bytes: &[u8]) -> String {
+        const ALPHABET: &[u8; 64] =
+            b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+        let mut out = String::new();
+        for chunk in bytes.chunks(3) {
+            let b = [
+                chunk[0],
+                *chunk.get(1).unwrap_or(&0),
+                *chunk.get(2).unwrap_or(&0),
+            ];
+            let n = (b[0] as u32) << 16 | (b[1] as u32) << 8 | b[2] as u32;
+            for k in 0..4 {
+                if k <= chunk.len() {
+                    out.push(ALPHABET[(n >> (18 - 6 * k) & 63) as usize] as char);
+                } else {
+                    out.push('=');
+                }
+            }
+        }
+        out
+    }
+
+    /// Collects geometry into one buffer; the test writes nodes and meshes as JSON.
+    #[derive(Default)]
+    pub struct Doc {
+        pub bin: Vec<u8>,
+        pub accessors: Vec<Value>,
+        pub views: Vec<Value>,
+        pub meshes: Vec<Value>,
+    }
+
+    impl Doc {
+        fn view(&mut self, bytes: &[u8]) -> usize {
+            self.views.push(json!({
+                "buffer": 0, "byteOffset": self.bin.len(), "byteLength": bytes.len(),
+            }));
+            self.bin.extend_from_slice(bytes);
+            self.views.len() - 1
+        }
+
+        /// A primitive JSON object with POSITION (and indices when given).
+        pub fn primitive(
+            &mut self,
+            positions: &[Vec3],
+            indices: Option<&[u32]>,
+            mode: u32,
+        ) -> Value {
+            let bytes: Vec<u8> = positions
+                .iter()
+                .flat_map(|p| p.to_array())
+                .flat_map(f32::to_le_bytes)
+                .collect();
+            let view = self.view(&bytes);
+            let lo = positions.iter().fold(Vec3::INFINITY, |a, &p| a.min(p));
+            let hi = positions.iter().fold(Vec3::NEG_INFINITY, |a, &p| a.max(p));
+            self.accessors.push(json!({
+                "bufferView": view, "componentType": 5126, "count": positions.len(),
+                "type": "VEC3", "min": lo.to_array(), "max": hi.to_array(),
+            }));
+            let mut prim = json!({ "attributes": { "POSITION": self.accessors.len() - 1 },
+                                   "mode": mode });
+            if let Some(indices) = indices {
+                let bytes: Vec<u8> = indices.iter().flat_map(|i| i.to_le_bytes()).collect();
+                let view = self.view(&bytes);
+                self.accessors.push(json!({
+                    "bufferView": view, "componentType": 5125, "count": indices.len(),
+                    "type": "SCALAR",
+                }));
+                prim["indices"] = json!(self.accessors.len() - 1);
+            }
+            prim
+        }
+
+        /// A box primitive (triangles).
+        pub fn cuboid(&mut self, min: Vec3, max: Vec3) -> Value {
+            let m = crate::scene::Mesh::cuboid("", crate::scene::Label::Chair, min, max);
+            let indices: Vec<u32> = m.triangles.iter().flatten().copied().collect();
+            self.primitive(&m.positions, Some(&indices), 4)
+        }
+
+        /// Add a mesh holding `primitives`; returns its index.
+        pub fn mesh(
+            &mut self,
+            name: Option<&str>,
+            extras: Option<Value>,
+            primitives: Vec<Value>,
+        ) -> usize {
+            let mut m = json!({ "primitives": primitives });
+            if let Some(name) = name {
+                m["name"] = json!(name);
+            }
+            if let Some(extras) = extras {
+                m["extras"] = extras;
+            }
+            self.meshes.push(m);
+            self.meshes.len() - 1
+        }
+
+        fn root(&self, nodes: Value, buffer: Value) -> Value {
+            // Scene roots: every node that is nobody's child.
+            let list = nodes.as_array().cloned().unwrap_or_default();
+            let children: Vec<u64> = list
+                .iter()
+                .filter_map(|n| n["children"].as_array())
+                .flatten()
+                .filter_map(Value::as_u64)
+                .collect();
+            let roots: Vec<usize> = (0..list.len())
+                .filter(|i| !children.contains(&(*i as u64)))
+                .collect();
+            let mut doc = json!({
+                "asset": { "version": "2.0" },
+                "nodes": nodes,
+                "scene": 0,
+                "scenes": [{ "nodes": roots }],
+            });
+            if !self.meshes.is_empty() {
+                doc["meshes"] = json!(self.meshes);
+                doc["accessors"] = json!(self.accessors);
+                doc["bufferViews"] = json!(self.views);
+                doc["buffers"] = json!([buffer]);
+            }
+            doc
+        }
+
+        /// `.gltf` JSON with the buffer as a data: URI.
+        pub fn gltf(&self, nodes: Value) -> Value {
+            let uri = format!("data:application/octet-stream;base64,{}", base64(&self.bin));
+            self.root(nodes, json!({ "byteLength": self.bin.len(), "uri": uri }))
+        }
+
+        /// `.gltf` JSON whose buffer lives in the external file `uri`.
+        pub fn gltf_external(&self, nodes: Value, uri: &str) -> Value {
+            self.root(nodes, json!({ "byteLength": self.bin.len(), "uri": uri }))
+        }
+
+        /// `.glb` bytes with the buffer in the BIN chunk.
+        pub fn glb(&self, nodes: Value) -> Vec<u8> {
+            let doc = self.root(nodes, json!({ "byteLength": self.bin.len() }));
+            let json = serde_json::to_vec(&doc).unwrap();
+            crate::scene::export::glb_container(&json, &self.bin).unwrap()
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use glam::vec3;
+
+    #[test]
+    fn formats_from_extension_and_magic() {
+        assert_eq!(
+            Format::from_extension(Path::new("a/b.GLTF")),
+            Some(Format::Gltf)
+        );
+        assert_eq!(
+            Format::from_extension(Path::new("b.glb")),
+            Some(Format::Glb)
+        );
+        assert_eq!(
+            Format::from_extension(Path::new("b.Obj")),
+            Some(Format::Obj)
+        );
+        assert_eq!(Format::from_extension(Path::new("b.fbx")), None);
+        assert_eq!(Format::from_extension(Path::new("obj")), None);
+        assert_eq!(Format::sniff(b"glTF\x02\0\0\0"), Some(Format::Glb));
+        assert_eq!(
+            Format::sniff(b"\xEF\xBB\xBF \n{\"asset\":{}}"),
+            Some(Format::Gltf)
+        );
+        assert_eq!(
+            Format::sniff(b"# Blender\n\nmtllib a.mtl\no Cube\n"),
+            Some(Format::Obj)
+        );
+        assert_eq!(Format::sniff(b"v 1 2 3\n"), Some(Format::Obj));
+        assert_eq!(Format::sniff(b"PK\x03\x04"), None);
+        assert_eq!(Format::sniff(b""), None);
+    }
+
+    #[test]
+    fn units_axes_and_conversion() {
+        assert_eq!("cm".parse::<Unit>().unwrap().scale(), 0.01);
+        assert_eq!("Inch".parse::<Unit>().unwrap(), Unit::Inch);
+        assert_eq!("MM".parse::<Unit>().unwrap(), Unit::Millimetre);
+        assert!("ft".parse::<Unit>().is_err());
+        assert_eq!("z".parse::<UpAxis>().unwrap(), UpAxis::Z);
+        assert!("x".parse::<UpAxis>().is_err());
+        assert_eq!(ImportOptions::default().conversion(), None);
+        let z_up = ImportOptions::default()
+            .with_up_axis(UpAxis::Z)
+            .conversion()
+            .unwrap();
+        assert_eq!(
+            z_up.transform_point3(vec3(1.0, 2.0, 3.0)),
+            vec3(1.0, 3.0, -2.0)
+        );
+        assert!(z_up.matrix3.determinant() > 0.0, "stays right-handed");
+        let cm = ImportOptions::default()
+            .with_unit(Unit::Centimetre)
+            .conversion()
+            .unwrap();
+        assert!(
+            (cm.transform_point3(vec3(100.0, 50.0, 0.0)) - vec3(1.0, 0.5, 0.0)).length() < 1e-6
+        );
+    }
+
+    #[test]
+    fn size_limit_is_checked_before_reading() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("big.obj");
+        let text = "o chair\nv 0 0 0\nv 1 0 0\nv 0 0 1\nf 1 2 3\n";
+        std::fs::write(&path, text).unwrap();
+        let size = text.len() as u64;
+        let mut opts = ImportOptions::default();
+        opts.limits.max_bytes = 16;
+        let err = load_path(&path, &opts).unwrap_err();
+        assert!(
+            matches!(err, SceneError::TooLarge { size: s, limit: 16, .. } if s == size),
+            "{err}"
+        );
+        assert!(err.to_string().contains("big.obj"), "{err}");
+        let err = load_bytes("up.obj", &[b'#'; 17], Format::Obj, &opts).unwrap_err();
+        assert!(matches!(err, SceneError::TooLarge { .. }), "{err}");
+        opts.limits.max_bytes = size;
+        assert_eq!(load_path(&path, &opts).unwrap().stats().triangles, 1);
+    }
+
+    #[test]
+    fn unknown_extension_and_missing_file() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("chair.fbx");
+        std::fs::write(&path, b"Kaydara FBX Binary").unwrap();
+        let err = load_path(&path, &ImportOptions::default()).unwrap_err();
+        assert!(matches!(&err, SceneError::UnknownFormat { extension, .. } if extension == "fbx"));
+        assert!(err.to_string().contains("chair.fbx"), "{err}");
+        let err = load_path(&dir.path().join("gone.glb"), &ImportOptions::default()).unwrap_err();
+        assert!(matches!(err, SceneError::Io { .. }), "{err}");
+    }
+
+    #[test]
+    fn bad_scale_is_refused() {
+        let opts = ImportOptions {
+            scale: 0.0,
+            ..Default::default()
+        };
+        let err = load_bytes("s.obj", b"o chair\n", Format::Obj, &opts).unwrap_err();
+        assert!(matches!(err, SceneError::InvalidOptions { .. }), "{err}");
+    }
+}
