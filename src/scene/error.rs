@@ -59,4 +59,10 @@ pub enum SceneError {
     InvalidOptions { file: String, message: String },
     #[error("{file}: node '{node}' has a non-finite or non-affine transform")]
     BadTransform { file: String, node: String },
+    #[error("{file}: {count} vertices is over the limit of {limit}")]
+    TooManyVertices {
+        file: String,
+        count: usize,
+        limit: usize,
+    },
 }

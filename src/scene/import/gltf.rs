@@ -43,6 +43,8 @@ pub(super) fn load(
         conversion: opts.conversion(),
         meshes: Vec::new(),
         primitives_skipped: 0,
+        vertices: 0,
+        triangle_count: 0,
         visited: vec![false; document.nodes().len()],
     };
     for roots in root_sets(&document) {
@@ -288,6 +290,8 @@ struct Walk<'a> {
     conversion: Option<Affine3A>,
     meshes: Vec<Mesh>,
     primitives_skipped: usize,
+    vertices: usize,
+    triangle_count: usize,
     /// Nodes seen in the current scene, to refuse cycles and shared children.
     visited: Vec<bool>,
 }
@@ -325,7 +329,9 @@ impl Walk<'_> {
                 self.mesh(&name, &mesh, world, found)?;
             }
             let inherited = own.or(named).or(inherited);
-            for child in node.children() {
+            // Reversed so children pop, and meshes come out, in document order.
+            let children: Vec<_> = node.children().collect();
+            for child in children.into_iter().rev() {
                 stack.push((child, Some(world), inherited));
             }
         }
@@ -364,10 +370,13 @@ impl Walk<'_> {
     ) -> Result<(), SceneError> {
         let several = mesh.primitives().len() > 1;
         for prim in mesh.primitives() {
-            let Some(triangles) = self.triangles(name, &prim)? else {
+            if !matches!(
+                prim.mode(),
+                Mode::Triangles | Mode::TriangleStrip | Mode::TriangleFan
+            ) {
                 self.primitives_skipped += 1;
                 continue;
-            };
+            }
             let label = label_or_fallback(self.file, name, found, self.opts)?;
             let mesh_name = if several {
                 format!("{name} (primitive {})", prim.index())
@@ -376,9 +385,34 @@ impl Walk<'_> {
             };
             let mut m = Mesh::new(mesh_name, label);
             m.positions = self.positions(name, &prim)?;
-            m.triangles = triangles;
+            m.triangles = self.triangles(name, &prim, m.positions.len())?;
             m.transform = self.conversion.map_or(world, |c| c * world);
+            self.count(&m)?;
             self.meshes.push(m);
+        }
+        Ok(())
+    }
+
+    /// Enforce the limits while walking: nodes may instance one mesh many times, so a small
+    /// file could otherwise expand to far more geometry than `Scene::build` would accept.
+    fn count(&mut self, m: &Mesh) -> Result<(), SceneError> {
+        self.vertices += m.positions.len();
+        self.triangle_count += m.triangles.len();
+        let limit = self.opts.limits.max_triangles;
+        if self.triangle_count > limit {
+            return Err(SceneError::TooManyTriangles {
+                file: self.file.to_string(),
+                count: self.triangle_count,
+                limit,
+            });
+        }
+        let limit = limit.saturating_mul(3);
+        if self.vertices > limit {
+            return Err(SceneError::TooManyVertices {
+                file: self.file.to_string(),
+                count: self.vertices,
+                limit,
+            });
         }
         Ok(())
     }
@@ -416,19 +450,13 @@ impl Walk<'_> {
         Ok(positions.map(Vec3::from).collect())
     }
 
-    /// Triangle list of a primitive, `None` for points and lines.
+    /// Triangle list of a triangle, strip or fan primitive with `vertices` positions.
     fn triangles(
         &self,
         name: &str,
         prim: &::gltf::Primitive,
-    ) -> Result<Option<Vec<[u32; 3]>>, SceneError> {
-        let mode = prim.mode();
-        if !matches!(
-            mode,
-            Mode::Triangles | Mode::TriangleStrip | Mode::TriangleFan
-        ) {
-            return Ok(None);
-        }
+        vertices: usize,
+    ) -> Result<Vec<[u32; 3]>, SceneError> {
         let indices: Vec<u32> = match prim.indices() {
             Some(accessor) => {
                 let size = match (accessor.dimensions(), accessor.data_type()) {
@@ -451,12 +479,9 @@ impl Walk<'_> {
                     .into_u32()
                     .collect()
             }
-            None => {
-                let count = prim.get(&Semantic::Positions).map_or(0, |a| a.count());
-                (0..count as u32).collect()
-            }
+            None => (0..vertices as u32).collect(),
         };
-        let tris = match mode {
+        let tris = match prim.mode() {
             Mode::Triangles => {
                 if !indices.len().is_multiple_of(3) {
                     return Err(self.parse_err(
@@ -491,7 +516,7 @@ impl Walk<'_> {
                 None => Vec::new(),
             },
         };
-        Ok(Some(tris))
+        Ok(tris)
     }
 
     /// Everything the crate's accessor iterator assumes: a buffer view, at least one element,
@@ -604,6 +629,22 @@ mod tests {
         assert_chair(&scene);
         assert_eq!(scene.meshes()[0].name, "seat");
         assert_eq!(scene.stats().meshes, 1);
+    }
+
+    #[test]
+    fn without_default_scene_every_scene_or_every_root_is_used() {
+        let (doc, nodes) = chair_doc(1.0);
+        let mut json = doc.gltf(nodes);
+        json.as_object_mut().unwrap().remove("scene");
+        let bytes = serde_json::to_vec(&json).unwrap();
+        assert_chair(
+            &load_bytes("s.gltf", &bytes, Format::Gltf, &ImportOptions::default()).unwrap(),
+        );
+        json.as_object_mut().unwrap().remove("scenes");
+        let bytes = serde_json::to_vec(&json).unwrap();
+        assert_chair(
+            &load_bytes("n.gltf", &bytes, Format::Gltf, &ImportOptions::default()).unwrap(),
+        );
     }
 
     #[test]
@@ -838,6 +879,39 @@ mod tests {
         opts.limits.max_bytes = json.len() as u64 + 10;
         let err = load_path(&path, &opts).unwrap_err();
         assert!(matches!(err, SceneError::TooLarge { .. }), "{err}");
+    }
+
+    #[test]
+    fn instancing_cannot_exceed_the_triangle_limit() {
+        let mut doc = Doc::default();
+        let prim = doc.cuboid(Vec3::ZERO, Vec3::ONE);
+        let mesh = doc.mesh(Some("chair"), None, vec![prim]);
+        let nodes: Vec<Value> = (0..50)
+            .map(|i| json!({ "mesh": mesh, "translation": [i as f32 * 2.0, 0.0, 0.0] }))
+            .collect();
+        let glb = doc.glb(json!(nodes));
+        let mut opts = ImportOptions::default();
+        opts.limits.max_triangles = 100;
+        let err = load_bytes("many.glb", &glb, Format::Glb, &opts).unwrap_err();
+        assert!(
+            matches!(
+                err,
+                SceneError::TooManyTriangles {
+                    count: 108,
+                    limit: 100,
+                    ..
+                }
+            ),
+            "{err}"
+        );
+        opts.limits.max_triangles = 600;
+        assert_eq!(
+            load_bytes("many.glb", &glb, Format::Glb, &opts)
+                .unwrap()
+                .stats()
+                .meshes,
+            50
+        );
     }
 
     #[test]
