@@ -4,6 +4,7 @@
 pub mod contact;
 pub mod cylinder;
 pub mod iiw;
+pub mod keypose;
 pub mod rays;
 pub mod root;
 pub mod voxel;

@@ -59,6 +59,14 @@ impl GroundPath {
         GroundPath { samples }
     }
 
+    /// The same path walked the other way.
+    pub fn reversed(&self) -> GroundPath {
+        let len = self.length();
+        GroundPath {
+            samples: self.samples.iter().rev().map(|&(p, s)| (p, len - s)).collect(),
+        }
+    }
+
     pub fn length(&self) -> f32 {
         self.samples.last().map_or(0.0, |s| s.1)
     }

@@ -244,24 +244,37 @@ impl Plan {
         }
     }
 
-    /// Wrist goal of one hand at t: (position, weight, label touched when held).
+    /// Wrist goal of one hand at t: (position, weight, label touched when held). Goals are
+    /// layered in list order: a later goal blends over the earlier ones (a background "hands on
+    /// the lap" goal under the activities of a seated span).
     pub fn hand_at(&self, side: usize, t: f32) -> (Vec3, f32, Option<Label>) {
+        let mut pos = Vec3::ZERO;
+        let mut weight = 0.0f32;
+        let mut touches = None;
         for g in &self.hands[side] {
-            if t >= g.t0 && t <= g.t1 {
-                let w = window(t, g.t0, g.t1, g.blend);
-                let local = t - g.t0;
-                let p = match &g.motion {
-                    HandMotion::Fixed(p) => *p,
-                    HandMotion::Strokes { center, u, v, freq } => {
-                        let a = std::f32::consts::TAU * freq * local;
-                        *center + *u * a.sin() + *v * (0.5 * a * 1.7).sin()
-                    }
-                    HandMotion::Points { points, dwell } => points_at(points, *dwell, local),
-                };
-                return (p, w, g.touches);
+            if t < g.t0 || t > g.t1 {
+                continue;
+            }
+            let w = window(t, g.t0, g.t1, g.blend);
+            let local = t - g.t0;
+            let p = match &g.motion {
+                HandMotion::Fixed(p) => *p,
+                HandMotion::Strokes { center, u, v, freq } => {
+                    let a = std::f32::consts::TAU * freq * local;
+                    *center + *u * a.sin() + *v * (0.85 * a).sin()
+                }
+                HandMotion::Points { points, dwell } => points_at(points, *dwell, local),
+            };
+            pos = if weight > 0.0 { pos.lerp(p, w) } else { p };
+            weight = weight + (1.0 - weight) * w;
+            if w > 0.9 {
+                touches = g.touches;
+            } else if w > 0.1 {
+                // Mid-blend: neither the old nor the new surface is meant to be touched.
+                touches = None;
             }
         }
-        (Vec3::ZERO, 0.0, None)
+        (pos, weight, touches)
     }
 
     /// Extra lean at t and the label the back touches if a lean goal is held.

@@ -1,0 +1,91 @@
+//! The script catalog: which activities each layout hosts and how scripts are drawn, for the
+//! training and the test split (test draws approach directions the training never uses).
+
+use super::furniture::{LayoutKind, Split};
+use super::script::{Activity, Approach, Script, Step};
+use rand::Rng;
+use rand::seq::IndexedRandom;
+
+/// Share of clips per layout kind in a generated split.
+pub const LAYOUT_MIX: [(LayoutKind, f32); 9] = [
+    (LayoutKind::Chair, 0.15),
+    (LayoutKind::ChairDesk, 0.20),
+    (LayoutKind::HighChairHighDesk, 0.10),
+    (LayoutKind::Desk, 0.07),
+    (LayoutKind::HighDesk, 0.10),
+    (LayoutKind::Board, 0.15),
+    (LayoutKind::Bed, 0.08),
+    (LayoutKind::Sofa, 0.09),
+    (LayoutKind::Empty, 0.06),
+];
+
+/// Body heights, metres (issue 3: 1.55–1.95).
+pub const HEIGHT_RANGE: (f32, f32) = (1.55, 1.95);
+/// Approach sectors are cut into this many bins; train uses even bins, test odd ones.
+pub const APPROACH_BINS: usize = 12;
+
+/// Activities a layout hosts; the first is its main interaction.
+pub fn menu(kind: LayoutKind) -> &'static [Activity] {
+    use Activity::*;
+    match kind {
+        LayoutKind::Chair => &[HandsOnArmrests, Rest, LeanBack],
+        LayoutKind::ChairDesk | LayoutKind::HighChairHighDesk => &[WriteOnDesk, HandsOnDesk, Rest, LeanBack],
+        LayoutKind::Desk | LayoutKind::HighDesk => &[HandsOnDesk, WriteOnDesk],
+        LayoutKind::Board => &[WriteOnBoard, PointAtBoard],
+        LayoutKind::Bed => &[HandsOnBed, Rest],
+        LayoutKind::Sofa => &[Rest, LeanBack, HandsOnArmrests],
+        LayoutKind::Empty => &[Rest],
+    }
+}
+
+/// Draw a layout kind by `LAYOUT_MIX`.
+pub fn sample_kind(rng: &mut impl Rng) -> LayoutKind {
+    let total: f32 = LAYOUT_MIX.iter().map(|m| m.1).sum();
+    let mut x = rng.random_range(0.0..total);
+    for &(k, w) in &LAYOUT_MIX {
+        if x < w {
+            return k;
+        }
+        x -= w;
+    }
+    LAYOUT_MIX[LAYOUT_MIX.len() - 1].0
+}
+
+fn approach(split: Split, rng: &mut impl Rng) -> Approach {
+    let half = APPROACH_BINS / 2;
+    let bin = 2 * rng.random_range(0..half) + usize::from(split == Split::Test);
+    Approach {
+        sector: (bin as f32 + rng.random_range(0.15..0.85)) / APPROACH_BINS as f32,
+        distance: rng.random_range(2.0..3.8),
+    }
+}
+
+/// Draw a script for a layout kind.
+pub fn sample_script(kind: LayoutKind, split: Split, rng: &mut impl Rng) -> Script {
+    let menu = menu(kind);
+    let approach_in = approach(split, rng);
+    let exit = approach(split, rng);
+    let speed_in = rng.random_range(0.9..1.35);
+    let speed_out = rng.random_range(0.9..1.35);
+    let n_steps = rng.random_range(1..=3usize.min(menu.len() + 1));
+    let mut steps = vec![Step { activity: menu[0], duration: rng.random_range(2.5..5.0) }];
+    while steps.len() < n_steps {
+        let last = steps[steps.len() - 1].activity;
+        let options: Vec<Activity> = menu.iter().copied().filter(|&a| a != last).collect();
+        let Some(&a) = options.choose(rng) else { break };
+        steps.push(Step { activity: a, duration: rng.random_range(2.0..4.5) });
+    }
+    Script {
+        height: rng.random_range(HEIGHT_RANGE.0..HEIGHT_RANGE.1),
+        // Curved paths are ~15 % longer than the straight distance; ramps add ~0.8 s.
+        walk_in: 1.15 * approach_in.distance / speed_in + 0.8,
+        walk_out: 1.15 * exit.distance / speed_out + 0.8,
+        approach: approach_in,
+        exit,
+        turn: rng.random_range(0.8..1.2),
+        transition: rng.random_range(1.0..1.5),
+        steps,
+        right_handed: rng.random_bool(0.85),
+        stroke_hz: rng.random_range(1.0..1.8),
+    }
+}
