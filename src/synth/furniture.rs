@@ -1,1 +1,0 @@
-//! Procedural labelled furniture and scene layouts (in progress).
