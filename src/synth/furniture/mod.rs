@@ -48,7 +48,8 @@ use glam::Vec3;
 use serde::{Deserialize, Serialize};
 use std::fmt;
 
-/// Which ranges a layout's shape dimensions are drawn from.
+/// Which ranges a layout's shape dimensions are drawn from. Use distinct seeds for the two
+/// splits: one seed gives paired draws (the same uniform numbers mapped into different bands).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
 pub enum Split {

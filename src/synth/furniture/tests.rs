@@ -269,20 +269,14 @@ fn sampling_is_deterministic() {
 
 #[test]
 fn sampled_values_are_pinned_for_a_seed() {
-    // Guards the platform- and version-stable draw: if this changes, datasets change.
+    // Guards the platform- and version-stable draw (ChaCha8 + `ranges::unit`): if these change,
+    // every dataset drawn from a seed changes with them.
     let p = LayoutParams::sample(LayoutKind::Bed, Split::Train, &mut rng(42));
     let LayoutParams::Bed { bed } = p else {
         unreachable!()
     };
-    let again = LayoutParams::sample(LayoutKind::Bed, Split::Train, &mut rng(42));
-    assert_eq!(LayoutParams::Bed { bed: bed.clone() }, again);
-    let mut g = rng(42);
-    let u = unit(&mut g);
-    assert!((0.0..1.0).contains(&u));
-    assert_eq!(
-        bed.mattress_top,
-        BED_MATTRESS_TOP.train_lo + u * (BED_MATTRESS_TOP.train_hi - BED_MATTRESS_TOP.train_lo)
-    );
+    let bits = [bed.mattress_top, bed.length, bed.width].map(f32::to_bits);
+    assert_eq!(bits, [1057391848, 1074119542, 1066666116], "{bed:?}");
 }
 
 #[test]
