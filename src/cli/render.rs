@@ -419,6 +419,18 @@ mod tests {
     }
 
     #[test]
+    fn docs_example_pose_is_the_builtin_seated_pose() {
+        let text = include_str!("../../docs/pose-seated.json");
+        let f = pose_file::parse(text).unwrap();
+        let s = Skeleton::default();
+        let g = s.forward(&builtin_pose(&s, "seated").unwrap());
+        for j in Joint::ALL {
+            let d = f.global.position(j).distance(g.position(j));
+            assert!(d < 1e-3, "{j:?} is {d} m off");
+        }
+    }
+
+    #[test]
     fn root_argument_is_metres_and_degrees() {
         let r = parse_root("-1, 2.5, 90").unwrap();
         assert_eq!(r.position, vec3(-1.0, 0.0, 2.5));
