@@ -3,6 +3,7 @@
 //! `sphere_contact`). Pure and synchronous.
 
 mod error;
+pub mod fixtures;
 pub mod geom;
 mod hash;
 pub mod import;
