@@ -4,6 +4,7 @@
 
 mod error;
 pub mod export;
+pub mod fixtures;
 pub mod geom;
 mod hash;
 pub mod import;

@@ -3,7 +3,7 @@
 
 use super::furniture::{LayoutKind, Split};
 use super::script::{Activity, Approach, Script, Step};
-use rand::Rng;
+use rand::{Rng, RngExt};
 use rand::seq::IndexedRandom;
 
 /// Share of clips per layout kind in a generated split.

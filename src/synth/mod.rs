@@ -1,6 +1,9 @@
 //! The synthetic world (issue 3): procedural furniture, scripted multi-contact motion, paired
 //! ground truth and the dataset writer. Every feature it stores is computed by `sensing`.
 
+pub mod catalog;
 pub mod check;
+pub mod features;
 pub mod furniture;
 pub mod motion;
+pub mod script;
