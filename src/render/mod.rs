@@ -20,6 +20,7 @@ pub mod palette;
 pub mod picture;
 mod png;
 pub mod pose_file;
+pub mod sheet;
 mod svg;
 pub mod view;
 

@@ -6,4 +6,8 @@ pub mod check;
 pub mod features;
 pub mod furniture;
 pub mod motion;
+pub mod preview;
 pub mod script;
+
+#[cfg(test)]
+mod explore_tests;

@@ -101,6 +101,8 @@ pub enum BindError {
     BadScript(&'static str, String),
     #[error("the seat surface is not where the layout says (no {0} under its centre)")]
     SeatNotFound(Label),
+    #[error("no room to stand in front of the furniture (a desk or the furniture itself is in the way)")]
+    NoRoomToStand,
     #[error("{activity:?}: the hands cannot reach the {what} even leaning {lean:.2} rad")]
     Unreachable {
         activity: Activity,
@@ -189,13 +191,31 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
     let posture = if seat.is_some() { Posture::Sit } else { Posture::Stand };
     let mut adaptations = Vec::new();
 
-    // Where the character stands before sitting down or while standing at the furniture.
-    let stand = match (seat, desk, board) {
-        (Some(seat), _, _) => Vec2::new(seat.center.x, seat.center.z + z_half_extent(seat) + 0.17 * s),
-        (None, Some(desk), _) => Vec2::new(0.0, desk.center.z - z_half_extent(desk) - 0.2 * s),
-        (None, None, Some(board)) => Vec2::new(0.0, board.center.z - 0.42 * s),
-        _ => Vec2::ZERO,
+    // Where the character stands before sitting down or while standing at the furniture: the
+    // nearest spot in front of it where every contact sphere is clear of the furniture for the
+    // headings the turn passes through (a desk in front caps how far forward that can be).
+    let (start_z, toward) = match (seat, desk, board) {
+        (Some(seat), _, _) => (seat.center.z + z_half_extent(seat), 1.0),
+        (None, Some(desk), _) => (desk.center.z - z_half_extent(desk) - 0.15 * s, -1.0),
+        (None, None, Some(board)) => (board.center.z - 0.38 * s, -1.0),
+        _ => (0.0, 1.0),
     };
+    let x0 = seat.map_or(0.0, |s| s.center.x);
+    let limit = if seat.is_some() { desk.map(|d| d.center.z - z_half_extent(d) - 0.04 * s) } else { None };
+    let clear = |p: Vec2| {
+        let path = path_to(p, script.approach, layout.kind);
+        let arrive = heading(path.at(path.length()).1);
+        clear_to_stand(scene, &skel, p, &[arrive, arrive * 0.5, 0.0], 0.0)
+            && (1..=10).all(|k| {
+                let (q, tan) = path.at(path.length() - 0.15 * k as f32);
+                clear_to_stand(scene, &skel, q, &[heading(tan)], 0.25 * s)
+            })
+    };
+    let stand = (0..40)
+        .map(|k| Vec2::new(x0, start_z + toward * 0.015 * k as f32))
+        .take_while(|p| limit.is_none_or(|l| p.y <= l))
+        .find(|p| clear(*p))
+        .ok_or(BindError::NoRoomToStand)?;
     let seated_hips = match seat {
         Some(seat) => {
             let z = seat.center.z - 0.02;
@@ -324,8 +344,8 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
             Activity::HandsOnBed => {
                 if let Some(hips) = seated_hips {
                     for side in 0..2 {
-                        let x = hips.x + hand_x(side) * 0.27 * s;
-                        if let Some(top) = surface_point(scene, x, hips.z - 0.03, Label::Bed) {
+                        let x = hips.x + hand_x(side) * 0.3 * s;
+                        if let Some(top) = surface_point(scene, x, hips.z + 0.1 * s, Label::Bed) {
                             goals[side] = Some((HandMotion::Fixed(top + Vec3::Y * rest), Label::Bed));
                         }
                     }
@@ -367,7 +387,14 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
                 let back = layout.surface(SurfaceRole::Backrest).expect("adapt keeps lean-back only with a backrest");
                 let lean = ctx.lean_to_touch(scene, back.label, lap.unwrap_or([ctx.hips; 2]));
                 match lean {
-                    Some(lean) => plan.lean.push(LeanGoal { t0: g0, t1: g1, blend: 0.7, lean: lean - base_lean, touches: Some(back.label) }),
+                    Some(lean) => plan.lean.push(LeanGoal {
+                        t0: g0,
+                        t1: g1,
+                        blend: 0.7,
+                        lean: lean - base_lean,
+                        hips_drop: 0.0,
+                        touches: Some(back.label),
+                    }),
                     None => adaptations.push("lean_back → rest: the backrest is out of reach".into()),
                 }
             }
@@ -378,13 +405,20 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
             .filter_map(|(side, g)| g.as_ref().map(|(m, _)| (side, motion_center(m))))
             .collect();
         if !targets.is_empty() {
-            let lean = ctx.lean_to_reach(&targets, lap).ok_or(BindError::Unreachable {
-                activity,
-                what: "surface",
-                lean: MAX_REACH_LEAN,
-            })?;
-            if lean > base_lean + 1e-3 {
-                plan.lean.push(LeanGoal { t0: g0, t1: g1, blend: 0.6, lean: lean - base_lean, touches: None });
+            match ctx.lean_to_reach(&targets, lap) {
+                Some((lean, hips_drop)) => {
+                    if lean > base_lean + 1e-3 || hips_drop > 0.0 {
+                        plan.lean.push(LeanGoal { t0: g0, t1: g1, blend: 0.6, lean: lean - base_lean, hips_drop, touches: None });
+                    }
+                }
+                // Armrests or a mattress out of reach: the hands stay on the thighs.
+                None if matches!(activity, Activity::HandsOnArmrests | Activity::HandsOnBed) => {
+                    adaptations.push(format!("{activity:?} → Rest: out of reach"));
+                    *activities.last_mut().expect("pushed above") = Activity::Rest;
+                    goals = [None, None];
+                    gaze = None;
+                }
+                None => return Err(BindError::Unreachable { activity, what: "surface", lean: MAX_REACH_LEAN }),
             }
         }
         for (side, g) in goals.into_iter().enumerate() {
@@ -454,6 +488,38 @@ fn reverse(p: &GroundPath) -> GroundPath {
     p.reversed()
 }
 
+/// Whether a character at `at` with these headings, feet `stride` metres apart fore and aft
+/// (both ways round), keeps every contact sphere clear of furniture.
+fn clear_to_stand(scene: &Scene, skel: &Skeleton, at: Vec2, yaws: &[f32], stride: f32) -> bool {
+    let s = skel.height / 1.8;
+    let strides: &[f32] = if stride > 0.0 { &[1.0, -1.0] } else { &[0.0] };
+    yaws.iter().flat_map(|&y| strides.iter().map(move |&k| (y, k))).all(|(yaw, k)| {
+        let rot = glam::Quat::from_rotation_y(yaw);
+        let feet = [1.0f32, -1.0].map(|side| {
+            let fore = side * k * stride * 0.5;
+            let mut ankle = Vec3::new(at.x, 0.0, at.y) + rot * Vec3::new(side * 0.1 * s, 0.0, fore);
+            ankle.y = 0.08 * s;
+            FootTarget { ankle, yaw: yaw + side * 0.08, pitch: 0.0 }
+        });
+        let t = BodyTargets {
+            hips: Vec3::new(at.x, 0.93 * s, at.y),
+            yaw,
+            pelvis_pitch: 0.0,
+            lean: 0.0,
+            twist: 0.0,
+            feet,
+            hands: [HandTarget::NONE; 2],
+            arm_swing: [0.0; 2],
+            look_at: None,
+        };
+        let g = skel.forward(&body::solve(skel, &t, &mut GlobalPose::default()));
+        CONTACT_SENSORS.iter().all(|c| {
+            let r = c.radius(skel.height) - 0.008;
+            scene.closest_furniture_point(g.position(c.joint), r).is_none()
+        })
+    })
+}
+
 /// Largest forward lean the reach search tries, radians.
 const MAX_REACH_LEAN: f32 = 0.7;
 
@@ -468,8 +534,12 @@ struct Reach<'a> {
 
 impl Reach<'_> {
     fn pose(&self, lean: f32, hands: [HandTarget; 2]) -> GlobalPose {
+        self.pose_at(lean, 0.0, hands)
+    }
+
+    fn pose_at(&self, lean: f32, drop: f32, hands: [HandTarget; 2]) -> GlobalPose {
         let t = BodyTargets {
-            hips: self.hips,
+            hips: self.hips - Vec3::Y * drop,
             yaw: 0.0,
             pelvis_pitch: self.pelvis_pitch,
             lean,
@@ -483,9 +553,14 @@ impl Reach<'_> {
         self.skel.forward(&body::solve(self.skel, &t, &mut scratch))
     }
 
-    /// Smallest lean (≥ base) at which every target wrist is reached within 8 mm; hands without
-    /// a target stay on the lap (or hang).
-    fn lean_to_reach(&self, targets: &[(usize, Vec3)], lap: Option<[Vec3; 2]>) -> Option<f32> {
+    /// Smallest lean (≥ base) — and, standing, the least knee bend — at which every target
+    /// wrist is reached within 8 mm; hands without a target stay on the lap (or hang).
+    fn lean_to_reach(&self, targets: &[(usize, Vec3)], lap: Option<[Vec3; 2]>) -> Option<(f32, f32)> {
+        let drops: &[f32] = if lap.is_some() { &[0.0] } else { &[0.0, 0.04, 0.08, 0.12, 0.16] };
+        drops.iter().find_map(|&d| self.lean_at_drop(targets, lap, d).map(|l| (l, d)))
+    }
+
+    fn lean_at_drop(&self, targets: &[(usize, Vec3)], lap: Option<[Vec3; 2]>, drop: f32) -> Option<f32> {
         let mut hands = match lap {
             Some(l) => [HandTarget::at(l[0]), HandTarget::at(l[1])],
             None => [HandTarget::NONE; 2],
@@ -495,7 +570,7 @@ impl Reach<'_> {
         }
         let mut lean = self.base_lean;
         while lean <= MAX_REACH_LEAN {
-            let g = self.pose(lean, hands);
+            let g = self.pose_at(lean, drop, hands);
             let ok = targets.iter().all(|&(side, p)| {
                 let j = if side == 0 { Joint::LeftHand } else { Joint::RightHand };
                 g.position(j).distance(p) < 0.008

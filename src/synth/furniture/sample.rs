@@ -183,7 +183,7 @@ fn sample_seated_desk(
     let clearance = LEG_ROOM_CLEARANCE + MARGIN;
     let dz = (clearance * clearance - dy * dy).max(0.0).sqrt();
     let min_edge = (LEG_ROOM_AHEAD + dz)
-        .max(chair.front_z() + CHAIR_DESK_GAP + MARGIN)
+        .max(chair.front_z() + STAND_GAP)
         .max(DESK_NEAR_EDGE_SEATED.lo);
     desk.near_edge = Span::new(min_edge, DESK_NEAR_EDGE_SEATED.hi.max(min_edge)).sample(rng);
     debug_assert!(leg_room(&chair, &desk) >= LEG_ROOM_CLEARANCE);

@@ -50,7 +50,7 @@ pub fn perform(plan: &Plan) -> Clip {
         let t = i as f32 * dt;
         let root = plan.root_at(t);
         let g = gait.update(t, dt, plan, &root);
-        let (extra_lean, back) = plan.lean_at(t);
+        let (extra_lean, hips_drop, back) = plan.lean_at(t);
         let mut hands = [HandTarget::NONE; 2];
         let mut intended = [None; EFFECTOR_COUNT];
         for (side, effector) in [(0, Effector::LeftHand), (1, Effector::RightHand)] {
@@ -64,7 +64,7 @@ pub fn perform(plan: &Plan) -> Clip {
             }
         }
         let mut hips = root.hips;
-        hips.y += g.bob;
+        hips.y += g.bob - hips_drop * (1.0 - root.seated);
         let targets = BodyTargets {
             hips,
             yaw: root.yaw,

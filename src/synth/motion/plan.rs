@@ -107,13 +107,15 @@ pub struct HandGoal {
     pub touches: Option<Label>,
 }
 
-/// An extra trunk lean (radians, positive forward) over [t0, t1].
+/// An extra trunk lean (radians, positive forward) and knee bend (hips lowered, metres; on
+/// foot only) over [t0, t1].
 #[derive(Clone, Debug, PartialEq)]
 pub struct LeanGoal {
     pub t0: f32,
     pub t1: f32,
     pub blend: f32,
     pub lean: f32,
+    pub hips_drop: f32,
     /// What the back touches while held (`Some(Chair)` for leaning on a backrest).
     pub touches: Option<Label>,
 }
@@ -265,7 +267,7 @@ impl Plan {
                 }
                 HandMotion::Points { points, dwell } => points_at(points, *dwell, local),
             };
-            pos = if weight > 0.0 { pos.lerp(p, w) } else { p };
+            pos = if weight > 0.0 { arc(pos, p, w) } else { p };
             weight = weight + (1.0 - weight) * w;
             if w > 0.9 {
                 touches = g.touches;
@@ -277,20 +279,22 @@ impl Plan {
         (pos, weight, touches)
     }
 
-    /// Extra lean at t and the label the back touches if a lean goal is held.
-    pub fn lean_at(&self, t: f32) -> (f32, Option<(f32, Label)>) {
+    /// Extra lean and hips drop at t, and the label the back touches if a lean goal is held.
+    pub fn lean_at(&self, t: f32) -> (f32, f32, Option<(f32, Label)>) {
         let mut lean = 0.0;
+        let mut drop = 0.0;
         let mut touch = None;
         for g in &self.lean {
             if t >= g.t0 && t <= g.t1 {
                 let w = window(t, g.t0, g.t1, g.blend);
                 lean += w * g.lean;
+                drop += w * g.hips_drop;
                 if let Some(l) = g.touches {
                     touch = Some((w, l));
                 }
             }
         }
-        (lean, touch)
+        (lean, drop, touch)
     }
 
     pub fn gaze_at(&self, t: f32) -> Option<Vec3> {
@@ -299,6 +303,17 @@ impl Plan {
             .find(|g| t >= g.t0 && t <= g.t1)
             .map(|g| g.at)
     }
+}
+
+/// From `a` to `b` at blend `w` along an arch that rises above the higher end, so a hand
+/// moving from the lap onto a desk (or from hanging onto a high desk) passes over the edge.
+fn arc(a: Vec3, b: Vec3, w: f32) -> Vec3 {
+    let d = a.distance(b);
+    let mid = (a + b) * 0.5;
+    let top = a.y.max(b.y) + 0.1 * (d / 0.3).min(1.0);
+    let c = Vec3::new(mid.x, top + (top - mid.y) * 0.5, mid.z);
+    let v = 1.0 - w;
+    a * (v * v) + c * (2.0 * v * w) + b * (w * w)
 }
 
 /// Arc length and speed after `tau` seconds of a walk of `len` metres lasting `dur` seconds with
