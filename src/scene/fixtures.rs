@@ -19,6 +19,14 @@ pub const CHAIR_SEAT_HEIGHT: f32 = 0.45;
 pub const CHAIR_SEAT_CENTER: (f32, f32) = (0.0, 0.2);
 /// Height of the desk's top surface, metres.
 pub const DESK_HEIGHT: f32 = 0.75;
+/// Character roots (x, z, yaw) the benchmarks sense from, so timings do not rest on one ray
+/// pattern: seated on the chair facing the desk; standing right of the desk facing it (−X);
+/// behind-left of the chair, walking toward it at an angle.
+pub const BENCH_ROOTS: [(f32, f32, f32); 3] = [
+    (0.0, 0.2, 0.0),
+    (0.9, 0.9, -std::f32::consts::FRAC_PI_2),
+    (-0.5, -0.6, 0.6),
+];
 
 /// One part of a piece of furniture.
 #[derive(Clone, Copy)]
@@ -291,6 +299,26 @@ mod tests {
             let (v, e) = (volume(m), expect(&parts));
             // Legs are polygons, slightly smaller than their cylinders.
             assert!((v - e).abs() < 0.02 * e, "{}: {v} vs {e}", m.name);
+        }
+    }
+
+    #[test]
+    fn rays_along_shared_edges_do_not_leak() {
+        // x = 0 is a grid line of every tessellated top face (the fixture is symmetric). A ray
+        // straight down on (or a hair off) that line must hit the seat, not the floor below it;
+        // the first case is InterFaceRays vertical ray 70 from BENCH_ROOTS[0].
+        let scene = Scene::build("f", chair_desk(30_000), &SceneLimits::default()).unwrap();
+        let mut cases = vec![(-1.248_896_9e-8, 0.057_142_854)];
+        for k in 0..=400 {
+            // In front of the backrest (the seat's first 3 cm carry it).
+            let (z0, z1) = (SEAT_MIN.z + 0.031, SEAT_MAX.z - 1e-3);
+            let z = z0 + (z1 - z0) * k as f32 / 400.0;
+            cases.extend([(-1e-8, z), (0.0, z), (1e-8, z)]);
+        }
+        for (x, z) in cases {
+            let hit = scene.cast_ray(vec3(x, 100.0, z), Vec3::NEG_Y).unwrap();
+            assert_eq!(hit.label, Label::Chair, "({x}, {z}): {hit:?}");
+            assert!((hit.point.y - CHAIR_SEAT_HEIGHT).abs() < 1e-5, "{hit:?}");
         }
     }
 }

@@ -229,12 +229,24 @@ impl Scene {
             best_label = Label::Ground;
         }
         if !self.tris.is_empty() {
-            let ray = Ray::new(origin.into(), dir.into(), 0.0, best_t);
+            let mut ray = Ray::new(origin.into(), dir.into(), 0.0, best_t);
+            // obvhs clamps 1/d to ±1/ε for |d| ≤ ε, which treats an axis-parallel ray as slightly
+            // tilted: a vertical ray from y = 100 m is culled by every box whose side it passes
+            // within ~10 µm of, and one exactly on the side shared by two leaves is culled by
+            // both. With ±f32::MAX (never NaN: 0·MAX = 0) a ray on a shared side enters exactly
+            // the box it moves into.
+            ray.inv_direction = Vec3A::from(dir).recip();
+            ray.inv_direction = Vec3A::select(
+                ray.inv_direction.is_finite_mask(),
+                ray.inv_direction,
+                Vec3A::splat(f32::MAX).copysign(Vec3A::from(dir)),
+            );
             let mut hit = BvhHit::none();
-            if self
-                .bvh
-                .ray_traverse(ray, &mut hit, |ray, id| self.tris[id].intersect(ray))
-                && hit.t < best_t
+            let shear = RayShear::new(ray.origin, ray.direction);
+            if self.bvh.ray_traverse(ray, &mut hit, |ray, id| {
+                let t = &self.tris[id];
+                shear.intersect(t.v0, t.v1, t.v2, ray.tmin, ray.tmax)
+            }) && hit.t < best_t
             {
                 best_t = hit.t;
                 best_label = self.labels[hit.primitive_id as usize];
@@ -304,6 +316,84 @@ impl Scene {
     #[inline]
     pub fn sphere_contact(&self, center: Vec3, radius: f32) -> Option<SurfacePoint> {
         self.closest_point(center, radius)
+    }
+}
+
+/// A ray prepared for the watertight ray–triangle test of Woop, Benthin and Wald (JCGT 2013):
+/// the ray is sheared onto +Z so each edge test is a 2-D cross product computed identically for
+/// the two triangles sharing the edge. A ray through a shared edge or vertex of a tessellated
+/// surface therefore hits at least one of them (Möller–Trumbore can miss both and leak through).
+struct RayShear {
+    origin: Vec3A,
+    dir: Vec3A,
+    /// Permuted axes: kz is the largest direction component.
+    k: [usize; 3],
+    /// Shear of the ray's x and y onto its z axis.
+    s: [f32; 2],
+}
+
+impl RayShear {
+    #[inline(always)]
+    fn new(origin: Vec3A, dir: Vec3A) -> RayShear {
+        let a = dir.abs();
+        let kz = if a.x > a.y {
+            if a.x > a.z { 0 } else { 2 }
+        } else if a.y > a.z {
+            1
+        } else {
+            2
+        };
+        let mut kx = (kz + 1) % 3;
+        let mut ky = (kx + 1) % 3;
+        // Keep the winding: swap when looking down the negative axis.
+        if dir[kz] < 0.0 {
+            std::mem::swap(&mut kx, &mut ky);
+        }
+        RayShear {
+            origin,
+            dir,
+            k: [kx, ky, kz],
+            s: [dir[kx] / dir[kz], dir[ky] / dir[kz]],
+        }
+    }
+
+    /// Distance to the triangle if hit within (tmin, tmax); `f32::INFINITY` otherwise.
+    #[inline(always)]
+    fn intersect(&self, v0: Vec3A, v1: Vec3A, v2: Vec3A, tmin: f32, tmax: f32) -> f32 {
+        let [kx, ky, kz] = self.k;
+        let [sx, sy] = self.s;
+        let (a, b, c) = (v0 - self.origin, v1 - self.origin, v2 - self.origin);
+        let (ax, ay) = (a[kx] - sx * a[kz], a[ky] - sy * a[kz]);
+        let (bx, by) = (b[kx] - sx * b[kz], b[ky] - sy * b[kz]);
+        let (cx, cy) = (c[kx] - sx * c[kz], c[ky] - sy * c[kz]);
+        let mut u = cx * by - cy * bx;
+        let mut v = ax * cy - ay * cx;
+        let mut w = bx * ay - by * ax;
+        if u == 0.0 || v == 0.0 || w == 0.0 {
+            // On an edge in f32: decide in f64, as the paper does.
+            let (ax, ay, bx, by, cx, cy) = (
+                ax as f64, ay as f64, bx as f64, by as f64, cx as f64, cy as f64,
+            );
+            u = (cx * by - cy * bx) as f32;
+            v = (ax * cy - ay * cx) as f32;
+            w = (bx * ay - by * ax) as f32;
+        }
+        if (u < 0.0 || v < 0.0 || w < 0.0) && (u > 0.0 || v > 0.0 || w > 0.0) {
+            return f32::INFINITY;
+        }
+        if u + v + w == 0.0 {
+            return f32::INFINITY;
+        }
+        // Distance from the plane equation: for rays from far away (the vertical rays start at
+        // y = 100 m) this keeps the hit within an ulp of the plane, where the barycentric form
+        // (Σ u·z / det) loses about three ulps of the ray length.
+        let n = (v1 - v0).cross(v2 - v0);
+        let t = n.dot(a) / n.dot(self.dir);
+        if t > tmin && t < tmax {
+            t
+        } else {
+            f32::INFINITY
+        }
     }
 }
 
