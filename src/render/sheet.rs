@@ -18,7 +18,14 @@ pub fn tile(cells: &[Pixmap], columns: usize) -> Result<Pixmap, RenderError> {
     for (i, c) in cells.iter().enumerate() {
         let x = GUTTER + (i % columns) as u32 * (cw + GUTTER);
         let y = GUTTER + (i / columns) as u32 * (ch + GUTTER);
-        sheet.draw_pixmap(x as i32, y as i32, c.as_ref(), &PixmapPaint::default(), Transform::identity(), None);
+        sheet.draw_pixmap(
+            x as i32,
+            y as i32,
+            c.as_ref(),
+            &PixmapPaint::default(),
+            Transform::identity(),
+            None,
+        );
     }
     Ok(sheet)
 }

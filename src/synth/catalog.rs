@@ -3,8 +3,8 @@
 
 use super::furniture::{LayoutKind, Split};
 use super::script::{Activity, Approach, Script, Step};
-use rand::{Rng, RngExt};
 use rand::seq::IndexedRandom;
+use rand::{Rng, RngExt};
 
 /// Share of clips per layout kind in a generated split.
 pub const LAYOUT_MIX: [(LayoutKind, f32); 9] = [
@@ -29,7 +29,9 @@ pub fn menu(kind: LayoutKind) -> &'static [Activity] {
     use Activity::*;
     match kind {
         LayoutKind::Chair => &[HandsOnArmrests, Rest, LeanBack],
-        LayoutKind::ChairDesk | LayoutKind::HighChairHighDesk => &[WriteOnDesk, HandsOnDesk, Rest, LeanBack],
+        LayoutKind::ChairDesk | LayoutKind::HighChairHighDesk => {
+            &[WriteOnDesk, HandsOnDesk, Rest, LeanBack]
+        }
         LayoutKind::Desk | LayoutKind::HighDesk => &[HandsOnDesk, WriteOnDesk],
         LayoutKind::Board => &[WriteOnBoard, PointAtBoard],
         LayoutKind::Bed => &[HandsOnBed, Rest],
@@ -68,12 +70,18 @@ pub fn sample_script(kind: LayoutKind, split: Split, rng: &mut impl Rng) -> Scri
     let speed_in = rng.random_range(0.9..1.35);
     let speed_out = rng.random_range(0.9..1.35);
     let n_steps = rng.random_range(1..=3usize.min(menu.len() + 1));
-    let mut steps = vec![Step { activity: menu[0], duration: rng.random_range(2.5..5.0) }];
+    let mut steps = vec![Step {
+        activity: menu[0],
+        duration: rng.random_range(2.5..5.0),
+    }];
     while steps.len() < n_steps {
         let last = steps[steps.len() - 1].activity;
         let options: Vec<Activity> = menu.iter().copied().filter(|&a| a != last).collect();
         let Some(&a) = options.choose(rng) else { break };
-        steps.push(Step { activity: a, duration: rng.random_range(2.0..4.5) });
+        steps.push(Step {
+            activity: a,
+            duration: rng.random_range(2.0..4.5),
+        });
     }
     Script {
         height: rng.random_range(HEIGHT_RANGE.0..HEIGHT_RANGE.1),

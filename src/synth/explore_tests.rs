@@ -23,7 +23,11 @@ fn explore_kinds() {
                     let clip = perform(&b.plan);
                     let (r, _) = check(&clip, &scene);
                     let f = r.failures();
-                    if f.is_empty() { ok += 1 } else { fails.push(format!("{:?} {}", b.activities, f.join("; "))) }
+                    if f.is_empty() {
+                        ok += 1
+                    } else {
+                        fails.push(format!("{:?} {}", b.activities, f.join("; ")))
+                    }
                 }
             }
         }
@@ -35,11 +39,110 @@ fn explore_kinds() {
         let script = sample_script(kind, Split::Train, &mut rng);
         if let Ok(b) = bind(&script, &layout, &scene) {
             let clip = perform(&b.plan);
-            let cells = super::preview::clip_cells(&clip, &scene, &super::preview::spread(&clip, 4), 300, kind.name()).unwrap();
-            std::fs::write(format!("/tmp/explore-{}.png", kind.name()), super::preview::sheet_png(&[cells], 2).unwrap()).unwrap();
+            let cells = super::preview::clip_cells(
+                &clip,
+                &scene,
+                &super::preview::spread(&clip, 4),
+                300,
+                kind.name(),
+            )
+            .unwrap();
+            std::fs::write(
+                format!("/tmp/explore-{}.png", kind.name()),
+                super::preview::sheet_png(&[cells], 2).unwrap(),
+            )
+            .unwrap();
         }
         for f in fails.iter().take(6) {
             println!("    {f}");
         }
     }
+}
+
+/// Render the worst frames of one failing clip: EXPLORE_KIND=high_desk EXPLORE_SEED=0.
+#[test]
+#[ignore]
+fn explore_one() {
+    let kind_name = std::env::var("EXPLORE_KIND").unwrap_or("high_desk".into());
+    let kind = LayoutKind::ALL
+        .into_iter()
+        .find(|k| k.name() == kind_name)
+        .unwrap();
+    let seed: u64 = std::env::var("EXPLORE_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0);
+    let mut rng = ChaCha8Rng::seed_from_u64(seed * 31 + kind as u64);
+    let layout = Layout::sample(kind, Split::Train, &mut rng);
+    let scene = layout.scene().unwrap();
+    let script = sample_script(kind, Split::Train, &mut rng);
+    let b = match bind(&script, &layout, &scene) {
+        Ok(b) => b,
+        Err(e) => {
+            let seat = layout.surface(super::furniture::SurfaceRole::Seat);
+            let desk = layout.surface(super::furniture::SurfaceRole::DeskTop);
+            println!(
+                "bind failed: {e}\nseat {seat:?}\ndesk {desk:?}\nparams {}",
+                serde_json::to_string(&layout.params).unwrap()
+            );
+            // Which sensors block standing along z in front of the seat?
+            let skel = crate::skeleton::Skeleton::new(script.height);
+            for k in 0..30 {
+                let z = seat.map_or(0.0, |s| s.center.z + s.half_v.z.abs() + s.half_u.z.abs())
+                    + 0.015 * k as f32;
+                let yaw = -1.58f32;
+                let rot = glam::Quat::from_rotation_y(yaw);
+                let t = super::motion::body::BodyTargets {
+                    hips: glam::Vec3::new(0.0, 0.93 * script.height / 1.8, z),
+                    yaw,
+                    pelvis_pitch: 0.0,
+                    lean: 0.0,
+                    twist: 0.0,
+                    feet: [1.0f32, -1.0].map(|sd| super::motion::body::FootTarget {
+                        ankle: glam::Vec3::new(0.0, 0.0, z)
+                            + rot * glam::Vec3::new(sd * 0.1, 0.08, 0.0),
+                        yaw,
+                        pitch: 0.0,
+                    }),
+                    hands: [super::motion::body::HandTarget::NONE; 2],
+                    arm_swing: [0.0; 2],
+                    look_at: None,
+                };
+                let g = skel.forward(&super::motion::body::solve(
+                    &skel,
+                    &t,
+                    &mut Default::default(),
+                ));
+                let hits: Vec<String> = crate::skeleton::CONTACT_SENSORS
+                    .iter()
+                    .filter_map(|c| {
+                        scene
+                            .closest_furniture_point(
+                                g.position(c.joint),
+                                c.radius(skel.height) - 0.008,
+                            )
+                            .map(|p| format!("{}:{:?}", c.joint.name(), p.label))
+                    })
+                    .collect();
+                println!("z {z:.3}: {hits:?}");
+            }
+            return;
+        }
+    };
+    let clip = perform(&b.plan);
+    let (r, _) = check(&clip, &scene);
+    println!(
+        "{:?}\n{:?}\n{:?}",
+        b.activities,
+        r.failures(),
+        r.worst_penetration
+    );
+    let w = r.worst_penetration.map_or(clip.len() / 2, |x| x.0);
+    let frames = [w.saturating_sub(20), w.saturating_sub(8), w, w + 8];
+    let cells = super::preview::clip_cells(&clip, &scene, &frames, 360, kind.name()).unwrap();
+    std::fs::write(
+        "/tmp/explore-one.png",
+        super::preview::sheet_png(&[cells], 2).unwrap(),
+    )
+    .unwrap();
 }

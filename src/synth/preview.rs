@@ -47,9 +47,16 @@ pub fn clip_cells(
 
 /// `n` evenly spaced frame indices of a clip, skipping the walk at both ends.
 pub fn spread(clip: &Clip, n: usize) -> Vec<usize> {
-    let at: Vec<usize> = (0..clip.len()).filter(|&i| clip.segments[i] != "walk").collect();
-    let (lo, hi) = (at.first().copied().unwrap_or(0), at.last().copied().unwrap_or(0));
-    (0..n).map(|k| lo + (hi - lo) * k / (n.max(2) - 1)).collect()
+    let at: Vec<usize> = (0..clip.len())
+        .filter(|&i| clip.segments[i] != "walk")
+        .collect();
+    let (lo, hi) = (
+        at.first().copied().unwrap_or(0),
+        at.last().copied().unwrap_or(0),
+    );
+    (0..n)
+        .map(|k| lo + (hi - lo) * k / (n.max(2) - 1))
+        .collect()
 }
 
 /// A contact sheet of several clips, one row each.

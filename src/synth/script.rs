@@ -68,7 +68,11 @@ pub struct Script {
 
 impl Script {
     pub fn duration(&self) -> f32 {
-        self.walk_in + 2.0 * self.turn + 2.0 * self.transition + self.walk_out + self.activity_time()
+        self.walk_in
+            + 2.0 * self.turn
+            + 2.0 * self.transition
+            + self.walk_out
+            + self.activity_time()
     }
 
     pub fn activity_time(&self) -> f32 {
@@ -101,7 +105,9 @@ pub enum BindError {
     BadScript(&'static str, String),
     #[error("the seat surface is not where the layout says (no {0} under its centre)")]
     SeatNotFound(Label),
-    #[error("no room to stand in front of the furniture (a desk or the furniture itself is in the way)")]
+    #[error(
+        "no room to stand in front of the furniture (a desk or the furniture itself is in the way)"
+    )]
     NoRoomToStand,
     #[error("{activity:?}: the hands cannot reach the {what} even leaning {lean:.2} rad")]
     Unreachable {
@@ -145,17 +151,31 @@ fn surface_point(scene: &Scene, x: f32, z: f32, label: Label) -> Option<Vec3> {
         .map(|h| h.point)
 }
 
-/// Free sector for the approach, as (lo, hi) yaw of the start direction seen from the stand
-/// point, and the direction of the final metre of the path.
-fn sector(kind: LayoutKind) -> (f32, f32, FinalLeg) {
-    let deg = PI / 180.0;
+/// Free directions for the approach: yaw ranges (lo, hi) of the start seen from the stand
+/// point, and how the final metre of the path comes in. A sector position u ∈ [0, 1] is spread
+/// over the ranges in order.
+fn sector(kind: LayoutKind) -> (&'static [(f32, f32)], FinalLeg) {
+    const D: f32 = PI / 180.0;
     match kind {
-        LayoutKind::Chair => (-110.0 * deg, 110.0 * deg, FinalLeg::Straight),
-        LayoutKind::Sofa | LayoutKind::Bed => (-60.0 * deg, 60.0 * deg, FinalLeg::Straight),
-        LayoutKind::ChairDesk | LayoutKind::HighChairHighDesk => (-120.0 * deg, 120.0 * deg, FinalLeg::Lateral),
-        LayoutKind::Desk | LayoutKind::HighDesk | LayoutKind::Board => (120.0 * deg, 240.0 * deg, FinalLeg::Straight),
-        LayoutKind::Empty => (-PI, PI, FinalLeg::Straight),
+        LayoutKind::Chair => (&[(-110.0 * D, 110.0 * D)], FinalLeg::Straight),
+        LayoutKind::Sofa | LayoutKind::Bed => (&[(-60.0 * D, 60.0 * D)], FinalLeg::Straight),
+        // The desk is in front: come from the sides or from behind the chair.
+        LayoutKind::ChairDesk | LayoutKind::HighChairHighDesk => (
+            &[(70.0 * D, 170.0 * D), (-170.0 * D, -70.0 * D)],
+            FinalLeg::Lateral,
+        ),
+        LayoutKind::Desk | LayoutKind::HighDesk | LayoutKind::Board => {
+            (&[(120.0 * D, 240.0 * D)], FinalLeg::Straight)
+        }
+        LayoutKind::Empty => (&[(-PI, PI)], FinalLeg::Straight),
     }
+}
+
+fn sector_angle(ranges: &[(f32, f32)], u: f32) -> f32 {
+    let n = ranges.len() as f32;
+    let x = (u.clamp(0.0, 1.0) * n).min(n - 1e-4);
+    let (lo, hi) = ranges[x as usize];
+    lo + (hi - lo) * x.fract()
 }
 
 #[derive(Clone, Copy)]
@@ -167,12 +187,12 @@ enum FinalLeg {
 }
 
 fn path_to(stand: Vec2, a: Approach, kind: LayoutKind) -> GroundPath {
-    let (lo, hi, leg) = sector(kind);
-    let ang = lo + (hi - lo) * a.sector.clamp(0.0, 1.0);
+    let (ranges, leg) = sector(kind);
+    let ang = sector_angle(ranges, a.sector);
     let start = stand + dir(ang) * a.distance;
     let last = match leg {
         FinalLeg::Straight => dir(ang),
-        FinalLeg::Lateral => Vec2::new(if ang.sin() >= 0.0 { 1.0 } else { -1.0 }, 0.25).normalize(),
+        FinalLeg::Lateral => Vec2::new(if ang.sin() >= 0.0 { 1.0 } else { -1.0 }, 0.0),
     };
     let p2 = stand + last * 0.8;
     let p1 = start.lerp(p2, 0.4);
@@ -188,7 +208,11 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
     let seat = layout.surface(SurfaceRole::Seat);
     let desk = layout.surface(SurfaceRole::DeskTop);
     let board = layout.surface(SurfaceRole::BoardFace);
-    let posture = if seat.is_some() { Posture::Sit } else { Posture::Stand };
+    let posture = if seat.is_some() {
+        Posture::Sit
+    } else {
+        Posture::Stand
+    };
     let mut adaptations = Vec::new();
 
     // Where the character stands before sitting down or while standing at the furniture: the
@@ -196,30 +220,49 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
     // headings the turn passes through (a desk in front caps how far forward that can be).
     let (start_z, toward) = match (seat, desk, board) {
         (Some(seat), _, _) => (seat.center.z + z_half_extent(seat), 1.0),
-        (None, Some(desk), _) => (desk.center.z - z_half_extent(desk) - 0.15 * s, -1.0),
+        (None, Some(desk), _) => (desk.center.z - z_half_extent(desk) - 0.25 * s, -1.0),
         (None, None, Some(board)) => (board.center.z - 0.38 * s, -1.0),
         _ => (0.0, 1.0),
     };
     let x0 = seat.map_or(0.0, |s| s.center.x);
-    let limit = if seat.is_some() { desk.map(|d| d.center.z - z_half_extent(d) - 0.04 * s) } else { None };
+    let limit = if seat.is_some() {
+        desk.map(|d| d.center.z - z_half_extent(d) - 0.04 * s)
+    } else {
+        None
+    };
+    let debug = std::env::var_os("IR_DEBUG_STAND").is_some();
     let clear = |p: Vec2| {
         let path = path_to(p, script.approach, layout.kind);
         let arrive = heading(path.at(path.length()).1);
-        clear_to_stand(scene, &skel, p, &[arrive, arrive * 0.5, 0.0], 0.0)
-            && (1..=10).all(|k| {
-                let (q, tan) = path.at(path.length() - 0.15 * k as f32);
-                clear_to_stand(scene, &skel, q, &[heading(tan)], 0.25 * s)
-            })
+        let turn_ok = clear_to_stand(scene, &skel, p, &[arrive, arrive * 0.5, 0.0], 0.0);
+        let bad = (0..=10).find(|&k| {
+            let (q, tan) = path.at(path.length() - 0.15 * k as f32);
+            !clear_to_stand(scene, &skel, q, &[heading(tan)], 0.25 * s)
+        });
+        if debug {
+            eprintln!(
+                "candidate {p:?}: arrive {arrive:.2} turn_ok {turn_ok} first bad path sample {bad:?}"
+            );
+        }
+        turn_ok && bad.is_none()
     };
     let stand = (0..40)
         .map(|k| Vec2::new(x0, start_z + toward * 0.015 * k as f32))
         .take_while(|p| limit.is_none_or(|l| p.y <= l))
         .find(|p| clear(*p))
         .ok_or(BindError::NoRoomToStand)?;
+    if std::env::var_os("IR_DEBUG_STAND").is_some() {
+        eprintln!("stand {stand:?} start_z {start_z} limit {limit:?}");
+    }
     let seated_hips = match seat {
         Some(seat) => {
-            let z = seat.center.z - 0.02;
-            let top = surface_point(scene, seat.center.x, z, seat.label).ok_or(BindError::SeatNotFound(seat.label))?;
+            // At a desk people sit toward the front of the seat; elsewhere well back on it.
+            let z = match desk {
+                Some(_) => seat.center.z + (z_half_extent(seat) - 0.1).clamp(0.0, 0.12),
+                None => seat.center.z - 0.02,
+            };
+            let top = surface_point(scene, seat.center.x, z, seat.label)
+                .ok_or(BindError::SeatNotFound(seat.label))?;
             Some(top + Vec3::Y * (sensor_radius(Joint::Hips, h) - 0.01))
         }
         None => None,
@@ -239,20 +282,64 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
     let path_out = reverse(&path_to(stand, script.exit, layout.kind));
     let leave = heading(path_out.at(0.0).1);
     let mut root = vec![
-        RootSegment::Walk { t0: 0.0, t1: t_turn, path: path_in, ramp: 0.8 },
-        RootSegment::Turn { t0: t_turn, t1: t_down, at: stand, from: arrive, to: 0.0 },
+        RootSegment::Walk {
+            t0: 0.0,
+            t1: t_turn,
+            path: path_in,
+            ramp: 0.8,
+        },
+        RootSegment::Turn {
+            t0: t_turn,
+            t1: t_down,
+            at: stand,
+            from: arrive,
+            to: 0.0,
+        },
     ];
     match seated_hips {
         Some(hips) => root.extend([
-            RootSegment::SitDown { t0: t_down, t1: t_at, from: stand, seat: hips, yaw: 0.0 },
-            RootSegment::Sit { t0: t_at, t1: t_up, seat: hips, yaw: 0.0 },
-            RootSegment::StandUp { t0: t_up, t1: t_leave, seat: hips, to: stand, yaw: 0.0 },
+            RootSegment::SitDown {
+                t0: t_down,
+                t1: t_at,
+                from: stand,
+                seat: hips,
+                yaw: 0.0,
+            },
+            RootSegment::Sit {
+                t0: t_at,
+                t1: t_up,
+                seat: hips,
+                yaw: 0.0,
+            },
+            RootSegment::StandUp {
+                t0: t_up,
+                t1: t_leave,
+                seat: hips,
+                to: stand,
+                yaw: 0.0,
+            },
         ]),
-        None => root.push(RootSegment::Stand { t0: t_down, t1: t_leave, at: stand, yaw: 0.0 }),
+        None => root.push(RootSegment::Stand {
+            t0: t_down,
+            t1: t_leave,
+            at: stand,
+            yaw: 0.0,
+        }),
     }
     root.extend([
-        RootSegment::Turn { t0: t_leave, t1: t_walk, at: stand, from: 0.0, to: leave },
-        RootSegment::Walk { t0: t_walk, t1: t_end, path: path_out, ramp: 0.8 },
+        RootSegment::Turn {
+            t0: t_leave,
+            t1: t_walk,
+            at: stand,
+            from: 0.0,
+            to: leave,
+        },
+        RootSegment::Walk {
+            t0: t_walk,
+            t1: t_end,
+            path: path_out,
+            ramp: 0.8,
+        },
     ]);
 
     let mut plan = Plan {
@@ -272,12 +359,17 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
         pelvis_pitch: if posture == Posture::Sit { -0.08 } else { 0.0 },
         base_lean,
         feet: [0usize, 1].map(|side| FootTarget {
-            ankle: Vec3::new(stand.x + if side == 0 { 0.1 } else { -0.1 } * s, 0.08 * s, stand.y),
+            ankle: Vec3::new(
+                stand.x + if side == 0 { 0.1 } else { -0.1 } * s,
+                0.08 * s,
+                stand.y,
+            ),
             yaw: 0.0,
             pitch: 0.0,
         }),
     };
-    let lap = seated_hips.map(|hips| [1.0f32, -1.0].map(|x| hips + Vec3::new(x * 0.11 * s, 0.10 * s, 0.27 * s)));
+    let lap = seated_hips
+        .map(|hips| [1.0f32, -1.0].map(|x| hips + Vec3::new(x * 0.11 * s, 0.10 * s, 0.27 * s)));
     if let Some(lap) = lap {
         for side in 0..2 {
             plan.hands[side].push(HandGoal {
@@ -307,7 +399,10 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
         match activity {
             Activity::Rest => {}
             Activity::HandsOnArmrests => {
-                for (side, role) in [(0, SurfaceRole::ArmrestLeft), (1, SurfaceRole::ArmrestRight)] {
+                for (side, role) in [
+                    (0, SurfaceRole::ArmrestLeft),
+                    (1, SurfaceRole::ArmrestRight),
+                ] {
                     if let Some(a) = layout.surface(role) {
                         let p = a.center + Vec3::Z * (0.3 * z_half_extent(a));
                         if let Some(top) = surface_point(scene, p.x, p.z, a.label) {
@@ -322,9 +417,12 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
                 let half_w = d.half_u.x.abs() + d.half_v.x.abs();
                 for side in 0..2 {
                     let writing = activity == Activity::WriteOnDesk && side == write_side;
-                    let x = (hand_x(side) * if writing { 0.1 } else { 0.18 } * s).clamp(-half_w + 0.08, half_w - 0.08);
-                    let z = near + if writing { 0.17 } else { 0.12 } * s;
-                    let Some(top) = surface_point(scene, x, z, d.label) else { continue };
+                    let x = (hand_x(side) * if writing { 0.1 } else { 0.18 } * s)
+                        .clamp(-half_w + 0.08, half_w - 0.08);
+                    let z = near + if writing { 0.13 } else { 0.09 } * s;
+                    let Some(top) = surface_point(scene, x, z, d.label) else {
+                        continue;
+                    };
                     let wrist = top + Vec3::Y * rest;
                     let motion = if writing {
                         gaze = Some(top);
@@ -346,7 +444,8 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
                     for side in 0..2 {
                         let x = hips.x + hand_x(side) * 0.3 * s;
                         if let Some(top) = surface_point(scene, x, hips.z + 0.1 * s, Label::Bed) {
-                            goals[side] = Some((HandMotion::Fixed(top + Vec3::Y * rest), Label::Bed));
+                            goals[side] =
+                                Some((HandMotion::Fixed(top + Vec3::Y * rest), Label::Bed));
                         }
                     }
                 }
@@ -368,7 +467,12 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
                     if let Some(w) = on_board(x, y) {
                         gaze = Some(w);
                         goals[side] = Some((
-                            HandMotion::Strokes { center: w, u: Vec3::X * 0.05 * s, v: Vec3::Y * 0.03 * s, freq: script.stroke_hz },
+                            HandMotion::Strokes {
+                                center: w,
+                                u: Vec3::X * 0.05 * s,
+                                v: Vec3::Y * 0.03 * s,
+                                freq: script.stroke_hz,
+                            },
                             b.label,
                         ));
                     }
@@ -384,7 +488,9 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
                 }
             }
             Activity::LeanBack => {
-                let back = layout.surface(SurfaceRole::Backrest).expect("adapt keeps lean-back only with a backrest");
+                let back = layout
+                    .surface(SurfaceRole::Backrest)
+                    .expect("adapt keeps lean-back only with a backrest");
                 let lean = ctx.lean_to_touch(scene, back.label, lap.unwrap_or([ctx.hips; 2]));
                 match lean {
                     Some(lean) => plan.lean.push(LeanGoal {
@@ -395,7 +501,9 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
                         hips_drop: 0.0,
                         touches: Some(back.label),
                     }),
-                    None => adaptations.push("lean_back → rest: the backrest is out of reach".into()),
+                    None => {
+                        adaptations.push("lean_back → rest: the backrest is out of reach".into())
+                    }
                 }
             }
         }
@@ -408,7 +516,14 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
             match ctx.lean_to_reach(&targets, lap) {
                 Some((lean, hips_drop)) => {
                     if lean > base_lean + 1e-3 || hips_drop > 0.0 {
-                        plan.lean.push(LeanGoal { t0: g0, t1: g1, blend: 0.6, lean: lean - base_lean, hips_drop, touches: None });
+                        plan.lean.push(LeanGoal {
+                            t0: g0,
+                            t1: g1,
+                            blend: 0.6,
+                            lean: lean - base_lean,
+                            hips_drop,
+                            touches: None,
+                        });
                     }
                 }
                 // Armrests or a mattress out of reach: the hands stay on the thighs.
@@ -418,19 +533,36 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
                     goals = [None, None];
                     gaze = None;
                 }
-                None => return Err(BindError::Unreachable { activity, what: "surface", lean: MAX_REACH_LEAN }),
+                None => {
+                    return Err(BindError::Unreachable {
+                        activity,
+                        what: "surface",
+                        lean: MAX_REACH_LEAN,
+                    });
+                }
             }
         }
         for (side, g) in goals.into_iter().enumerate() {
             if let Some((motion, label)) = g {
-                plan.hands[side].push(HandGoal { t0: g0, t1: g1, blend: 0.55, motion, touches: Some(label) });
+                plan.hands[side].push(HandGoal {
+                    t0: g0,
+                    t1: g1,
+                    blend: 0.55,
+                    motion,
+                    touches: Some(label),
+                });
             }
         }
         if let Some(at) = gaze {
             plan.gaze.push(GazeGoal { t0: g0, t1: g1, at });
         }
     }
-    Ok(Bound { plan, posture, activities, adaptations })
+    Ok(Bound {
+        plan,
+        posture,
+        activities,
+        adaptations,
+    })
 }
 
 /// The adaptation rules of issue 3 §4: use what the layout has.
@@ -438,14 +570,26 @@ fn adapt(a: Activity, layout: &Layout, posture: Posture, notes: &mut Vec<String>
     let has = |r| layout.surface(r).is_some();
     let seated = posture == Posture::Sit;
     let out = match a {
-        Activity::HandsOnArmrests if !(seated && has(SurfaceRole::ArmrestLeft) && has(SurfaceRole::ArmrestRight)) => Activity::Rest,
+        Activity::HandsOnArmrests
+            if !(seated && has(SurfaceRole::ArmrestLeft) && has(SurfaceRole::ArmrestRight)) =>
+        {
+            Activity::Rest
+        }
         Activity::LeanBack if !(seated && has(SurfaceRole::Backrest)) => Activity::Rest,
         Activity::HandsOnBed if !(seated && layout.kind == LayoutKind::Bed) => Activity::Rest,
         Activity::HandsOnDesk | Activity::WriteOnDesk if !has(SurfaceRole::DeskTop) => {
-            if has(SurfaceRole::BoardFace) { Activity::WriteOnBoard } else { Activity::Rest }
+            if has(SurfaceRole::BoardFace) {
+                Activity::WriteOnBoard
+            } else {
+                Activity::Rest
+            }
         }
         Activity::WriteOnBoard | Activity::PointAtBoard if !has(SurfaceRole::BoardFace) => {
-            if has(SurfaceRole::DeskTop) { Activity::WriteOnDesk } else { Activity::Rest }
+            if has(SurfaceRole::DeskTop) {
+                Activity::WriteOnDesk
+            } else {
+                Activity::Rest
+            }
         }
         other => other,
     };
@@ -460,7 +604,10 @@ fn validate(s: &Script) -> Result<(), BindError> {
         if v.is_finite() && (lo..=hi).contains(&v) {
             Ok(())
         } else {
-            Err(BindError::BadScript(name, format!("{v} not in [{lo}, {hi}]")))
+            Err(BindError::BadScript(
+                name,
+                format!("{v} not in [{lo}, {hi}]"),
+            ))
         }
     };
     check("height", s.height, 1.3, 2.2)?;
@@ -493,35 +640,44 @@ fn reverse(p: &GroundPath) -> GroundPath {
 fn clear_to_stand(scene: &Scene, skel: &Skeleton, at: Vec2, yaws: &[f32], stride: f32) -> bool {
     let s = skel.height / 1.8;
     let strides: &[f32] = if stride > 0.0 { &[1.0, -1.0] } else { &[0.0] };
-    yaws.iter().flat_map(|&y| strides.iter().map(move |&k| (y, k))).all(|(yaw, k)| {
-        let rot = glam::Quat::from_rotation_y(yaw);
-        let feet = [1.0f32, -1.0].map(|side| {
-            let fore = side * k * stride * 0.5;
-            let mut ankle = Vec3::new(at.x, 0.0, at.y) + rot * Vec3::new(side * 0.1 * s, 0.0, fore);
-            ankle.y = 0.08 * s;
-            FootTarget { ankle, yaw: yaw + side * 0.08, pitch: 0.0 }
-        });
-        let t = BodyTargets {
-            hips: Vec3::new(at.x, 0.93 * s, at.y),
-            yaw,
-            pelvis_pitch: 0.0,
-            lean: 0.0,
-            twist: 0.0,
-            feet,
-            hands: [HandTarget::NONE; 2],
-            arm_swing: [0.0; 2],
-            look_at: None,
-        };
-        let g = skel.forward(&body::solve(skel, &t, &mut GlobalPose::default()));
-        CONTACT_SENSORS.iter().all(|c| {
-            let r = c.radius(skel.height) - 0.008;
-            scene.closest_furniture_point(g.position(c.joint), r).is_none()
+    yaws.iter()
+        .flat_map(|&y| strides.iter().map(move |&k| (y, k)))
+        .all(|(yaw, k)| {
+            let rot = glam::Quat::from_rotation_y(yaw);
+            let feet = [1.0f32, -1.0].map(|side| {
+                let fore = side * k * stride * 0.5;
+                let mut ankle =
+                    Vec3::new(at.x, 0.0, at.y) + rot * Vec3::new(side * 0.1 * s, 0.0, fore);
+                ankle.y = 0.08 * s;
+                FootTarget {
+                    ankle,
+                    yaw: yaw + side * 0.08,
+                    pitch: 0.0,
+                }
+            });
+            let t = BodyTargets {
+                hips: Vec3::new(at.x, 0.93 * s, at.y),
+                yaw,
+                pelvis_pitch: 0.0,
+                lean: 0.0,
+                twist: 0.0,
+                feet,
+                hands: [HandTarget::NONE; 2],
+                arm_swing: [0.0; 2],
+                look_at: None,
+            };
+            let g = skel.forward(&body::solve(skel, &t, &mut GlobalPose::default()));
+            CONTACT_SENSORS.iter().all(|c| {
+                let r = c.radius(skel.height) - 0.008;
+                scene
+                    .closest_furniture_point(g.position(c.joint), r)
+                    .is_none()
+            })
         })
-    })
 }
 
 /// Largest forward lean the reach search tries, radians.
-const MAX_REACH_LEAN: f32 = 0.7;
+const MAX_REACH_LEAN: f32 = 0.85;
 
 /// The body at the furniture, for reach queries.
 struct Reach<'a> {
@@ -555,12 +711,27 @@ impl Reach<'_> {
 
     /// Smallest lean (≥ base) — and, standing, the least knee bend — at which every target
     /// wrist is reached within 8 mm; hands without a target stay on the lap (or hang).
-    fn lean_to_reach(&self, targets: &[(usize, Vec3)], lap: Option<[Vec3; 2]>) -> Option<(f32, f32)> {
-        let drops: &[f32] = if lap.is_some() { &[0.0] } else { &[0.0, 0.04, 0.08, 0.12, 0.16] };
-        drops.iter().find_map(|&d| self.lean_at_drop(targets, lap, d).map(|l| (l, d)))
+    fn lean_to_reach(
+        &self,
+        targets: &[(usize, Vec3)],
+        lap: Option<[Vec3; 2]>,
+    ) -> Option<(f32, f32)> {
+        let drops: &[f32] = if lap.is_some() {
+            &[0.0]
+        } else {
+            &[0.0, 0.04, 0.08, 0.12, 0.16]
+        };
+        drops
+            .iter()
+            .find_map(|&d| self.lean_at_drop(targets, lap, d).map(|l| (l, d)))
     }
 
-    fn lean_at_drop(&self, targets: &[(usize, Vec3)], lap: Option<[Vec3; 2]>, drop: f32) -> Option<f32> {
+    fn lean_at_drop(
+        &self,
+        targets: &[(usize, Vec3)],
+        lap: Option<[Vec3; 2]>,
+        drop: f32,
+    ) -> Option<f32> {
         let mut hands = match lap {
             Some(l) => [HandTarget::at(l[0]), HandTarget::at(l[1])],
             None => [HandTarget::NONE; 2],
@@ -571,8 +742,36 @@ impl Reach<'_> {
         let mut lean = self.base_lean;
         while lean <= MAX_REACH_LEAN {
             let g = self.pose_at(lean, drop, hands);
+            if std::env::var_os("IR_DEBUG_REACH").is_some() {
+                let errs: Vec<String> = targets
+                    .iter()
+                    .map(|&(side, p)| {
+                        let j = if side == 0 {
+                            Joint::LeftHand
+                        } else {
+                            Joint::RightHand
+                        };
+                        let sh = if side == 0 {
+                            Joint::LeftArm
+                        } else {
+                            Joint::RightArm
+                        };
+                        format!(
+                            "side {side} target {p:.2} hand {:.2} shoulder {:.2} err {:.3}",
+                            g.position(j),
+                            g.position(sh),
+                            g.position(j).distance(p)
+                        )
+                    })
+                    .collect();
+                eprintln!("lean {lean:.3} drop {drop}: {errs:?}");
+            }
             let ok = targets.iter().all(|&(side, p)| {
-                let j = if side == 0 { Joint::LeftHand } else { Joint::RightHand };
+                let j = if side == 0 {
+                    Joint::LeftHand
+                } else {
+                    Joint::RightHand
+                };
                 g.position(j).distance(p) < 0.008
             });
             if ok {

@@ -17,7 +17,7 @@
 //!   is centred on the spot. A sofa's spot is the middle of one seat cushion, `sit_setback` in
 //!   front of the back cushions. A bed's spot is `edge_setback` in from the mattress's long
 //!   front edge; the bed extends toward −Z and along ±X, its headboard at −X.
-//! - Desks: in front at +Z, centred on x = 0, from z = `near_edge` (0.45–0.65 for a seated
+//! - Desks: in front at +Z, centred on x = 0, from z = `near_edge` (0.5–0.9 for a seated
 //!   spot, leaving `STAND_GAP` in front of the chair, 0.25–0.35 for a standing one) to `near_edge + depth`, legs or side panels at its
 //!   sides so the space under the top is free.
 //! - Board: the writing face in the plane z = `distance` (0.45–0.70), facing −Z, on a stand

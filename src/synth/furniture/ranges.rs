@@ -168,7 +168,7 @@ pub const DESK_LEG_THICKNESS: DimRange = DimRange::new(0.030, 0.040, 0.060, 0.07
 pub const DESK_LEG_INSET: Span = Span::new(0.0, 0.05);
 pub const DESK_PANEL_THICKNESS: Span = Span::new(0.016, 0.03);
 /// Near edge of the desk in front of a seated spot (z).
-pub const DESK_NEAR_EDGE_SEATED: Span = Span::new(0.45, 0.65);
+pub const DESK_NEAR_EDGE_SEATED: Span = Span::new(0.5, 0.9);
 /// Near edge of the desk in front of a standing spot (z).
 pub const DESK_NEAR_EDGE_STANDING: Span = Span::new(0.25, 0.35);
 
@@ -185,7 +185,10 @@ pub const LEG_ROOM_CLEARANCE: f32 = 0.12;
 pub const CHAIR_DESK_GAP: f32 = 0.02;
 /// Sampled chair-desk pairs leave this much room in front of the chair: the motion synthesizer
 /// does not move furniture, so the character stands there before sitting down.
-pub const STAND_GAP: f32 = 0.30;
+pub const STAND_GAP: f32 = 0.38;
+/// The same for high desks, where the elbows of a character walking in sideways are at desk
+/// height.
+pub const STAND_GAP_HIGH: f32 = 0.45;
 
 // ---- Beds --------------------------------------------------------------------------------
 /// Mattress top above the floor (issue: 0.40–0.60).

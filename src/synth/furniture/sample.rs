@@ -183,9 +183,10 @@ fn sample_seated_desk(
     let clearance = LEG_ROOM_CLEARANCE + MARGIN;
     let dz = (clearance * clearance - dy * dy).max(0.0).sqrt();
     let min_edge = (LEG_ROOM_AHEAD + dz)
-        .max(chair.front_z() + STAND_GAP)
+        .max(chair.front_z() + if high { STAND_GAP_HIGH } else { STAND_GAP })
         .max(DESK_NEAR_EDGE_SEATED.lo);
-    desk.near_edge = Span::new(min_edge, DESK_NEAR_EDGE_SEATED.hi.max(min_edge)).sample(rng);
+    // Standing room varies a little above the minimum.
+    desk.near_edge = Span::new(min_edge, min_edge + 0.08).sample(rng);
     debug_assert!(leg_room(&chair, &desk) >= LEG_ROOM_CLEARANCE);
     (chair, desk)
 }

@@ -55,6 +55,9 @@ pub struct BodyTargets {
     pub look_at: Option<Vec3>,
 }
 
+/// Share of the trunk lean (beyond the base pelvis tilt) taken by the pelvis.
+const PELVIS_SHARE: f32 = 0.6;
+
 /// Largest toe-down roll of a foot behind the body, radians.
 const MAX_HEEL_OFF: f32 = 0.6;
 
@@ -71,9 +74,11 @@ fn heel_off(skel: &Skeleton, foot: &FootTarget, toe: Joint, pitch: f32) -> Vec3 
 pub fn solve(skel: &Skeleton, t: &BodyTargets, scratch: &mut GlobalPose) -> Pose {
     let mut pose = Pose::rest(t.hips);
     let yaw = Quat::from_rotation_y(t.yaw);
-    pose.rotations[Joint::Hips.index()] = yaw * Quat::from_rotation_x(t.pelvis_pitch);
-    let per = Quat::from_rotation_y(t.twist / 3.0)
-        * Quat::from_rotation_x((t.lean - t.pelvis_pitch) / 3.0);
+    // Leaning is mostly hip flexion: the pelvis takes a share of the trunk pitch, the spine
+    // bends through the rest. (A spine-only lean barely moves the shoulders forward.)
+    let pelvis = t.pelvis_pitch + PELVIS_SHARE * (t.lean - t.pelvis_pitch);
+    pose.rotations[Joint::Hips.index()] = yaw * Quat::from_rotation_x(pelvis);
+    let per = Quat::from_rotation_y(t.twist / 3.0) * Quat::from_rotation_x((t.lean - pelvis) / 3.0);
     for j in [Joint::Spine, Joint::Spine1, Joint::Spine2] {
         pose.rotations[j.index()] = per;
     }
@@ -182,7 +187,7 @@ pub fn solve(skel: &Skeleton, t: &BodyTargets, scratch: &mut GlobalPose) -> Pose
         let idle = s + out * (0.04 * skel.height / 1.8) - up * ((l1 + l2) * 0.95)
             + fwd_t * (0.03 * skel.height / 1.8 + t.arm_swing[side]);
         let goal = t.hands[side];
-        let wrist = idle.lerp(goal.position, goal.weight.clamp(0.0, 1.0));
+        let wrist = super::curve::arc(idle, goal.position, goal.weight.clamp(0.0, 1.0));
         let (e, w) = two_bone(s, wrist, l1, l2, pole);
         let u = (w - s).normalize_or(-up);
         let v = bend_direction(u, pole);

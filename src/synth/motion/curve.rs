@@ -1,6 +1,6 @@
 //! Easing and path curves shared by the planners.
 
-use glam::Vec2;
+use glam::{Vec2, Vec3};
 
 /// Cubic smoothstep on [0, 1] (zero slope at both ends).
 #[inline]
@@ -30,6 +30,17 @@ pub fn window(t: f32, t0: f32, t1: f32, blend: f32) -> f32 {
 #[inline]
 pub fn angle_delta(a: f32, b: f32) -> f32 {
     crate::sensing::root::wrap_angle(b - a)
+}
+
+/// From `a` to `b` at blend `w` along an arch that rises above the higher end, so a hand
+/// moving from the lap onto a desk (or from hanging onto a high desk) passes over the edge.
+pub fn arc(a: Vec3, b: Vec3, w: f32) -> Vec3 {
+    let d = a.distance(b);
+    let mid = (a + b) * 0.5;
+    let top = a.y.max(b.y) + 0.1 * (d / 0.3).min(1.0);
+    let c = Vec3::new(mid.x, top + (top - mid.y) * 0.5, mid.z);
+    let v = 1.0 - w;
+    a * (v * v) + c * (2.0 * v * w) + b * (w * w)
 }
 
 /// A cubic Bézier in the ground plane, sampled by arc length.
@@ -63,7 +74,12 @@ impl GroundPath {
     pub fn reversed(&self) -> GroundPath {
         let len = self.length();
         GroundPath {
-            samples: self.samples.iter().rev().map(|&(p, s)| (p, len - s)).collect(),
+            samples: self
+                .samples
+                .iter()
+                .rev()
+                .map(|&(p, s)| (p, len - s))
+                .collect(),
         }
     }
 

@@ -267,7 +267,11 @@ impl Plan {
                 }
                 HandMotion::Points { points, dwell } => points_at(points, *dwell, local),
             };
-            pos = if weight > 0.0 { arc(pos, p, w) } else { p };
+            pos = if weight > 0.0 {
+                super::curve::arc(pos, p, w)
+            } else {
+                p
+            };
             weight = weight + (1.0 - weight) * w;
             if w > 0.9 {
                 touches = g.touches;
@@ -303,17 +307,6 @@ impl Plan {
             .find(|g| t >= g.t0 && t <= g.t1)
             .map(|g| g.at)
     }
-}
-
-/// From `a` to `b` at blend `w` along an arch that rises above the higher end, so a hand
-/// moving from the lap onto a desk (or from hanging onto a high desk) passes over the edge.
-fn arc(a: Vec3, b: Vec3, w: f32) -> Vec3 {
-    let d = a.distance(b);
-    let mid = (a + b) * 0.5;
-    let top = a.y.max(b.y) + 0.1 * (d / 0.3).min(1.0);
-    let c = Vec3::new(mid.x, top + (top - mid.y) * 0.5, mid.z);
-    let v = 1.0 - w;
-    a * (v * v) + c * (2.0 * v * w) + b * (w * w)
 }
 
 /// Arc length and speed after `tau` seconds of a walk of `len` metres lasting `dur` seconds with
