@@ -1,5 +1,7 @@
-//! Command handlers behind the binary's subcommands. Each file owns one subcommand: its clap
-//! arguments and its `run`.
+//! Command handlers behind the binary's subcommands. Each subcommand file owns its clap
+//! arguments and its `run`; `scene_args` and `pose_args` hold what they share.
 
+pub mod pose_args;
 pub mod rays;
 pub mod render;
+pub mod scene_args;

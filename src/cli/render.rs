@@ -1,36 +1,27 @@
 //! `render`: draw one frame (scene, skeleton, rays coloured by IIW) to SVG or PNG.
 //!
-//! Built-in scenes and poses live here so pictures can be made without any files; a scene
-//! file goes through the importer (one call site, `load_scene`).
+//! Scenes come from `scene_args` (files or built-ins), poses and roots from `pose_args`.
 
-use crate::render::{self, Extent, Frame, RenderOptions, pose_file};
-use crate::scene::{Label, Mesh, Scene, SceneLimits};
+use super::pose_args::{load_pose, parse_root, pose_help};
+use super::scene_args::{SceneArgs, scene_help};
+use crate::render::{self, Extent, Frame, RenderOptions};
+use crate::scene::Label;
 use crate::sensing::contact::ContactLabels;
 use crate::sensing::iiw::Iiw;
 use crate::sensing::rays::InterFaceRays;
 use crate::sensing::root::Root;
-use crate::skeleton::{Effector, GlobalPose, Joint, Pose, Skeleton};
+use crate::skeleton::Effector;
 use anyhow::{Context, bail};
-use glam::{Quat, Vec3, vec3};
 use std::path::{Path, PathBuf};
 
-const POSE_HELP: &str = r#"POSE FILES (JSON; metres, Y up, rest pose is a T-pose facing +Z with the left on +X)
+/// Kept here for callers that predate `pose_args`.
+pub use super::pose_args::builtin_pose;
 
-  Rotations form: pelvis world position, quaternions [x, y, z, w]; hips_rotation is the
-  pelvis' world rotation (also accepted as rotations.Hips), others are parent-relative.
-  Missing joints are the identity; non-unit quaternions are normalised.
-
-    {"height": 1.8, "hips": [0, 0.53, -0.05], "hips_rotation": [0, 0, 0, 1],
-     "rotations": {"LeftUpLeg": [-0.7071, 0, 0, 0.7071], "LeftLeg": [0.7071, 0, 0, 0.7071]}}
-
-  Positions form: world joint positions (rotations identity; the hips face along the hip
-  axis). All joints but Spine1 and the end joints (HeadEnd, *HandEnd, *ToeBase) are required.
-
-    {"height": 1.8, "positions": {"Hips": [0, 0.95, 0], "Spine": [0, 1.05, 0], ...}}
-
-  Joint names: Hips Spine Spine1 Spine2 Neck Head HeadEnd LeftShoulder LeftArm LeftForeArm
-  LeftHand LeftHandEnd RightShoulder RightArm RightForeArm RightHand RightHandEnd LeftUpLeg
-  LeftLeg LeftFoot LeftToeBase RightUpLeg RightLeg RightFoot RightToeBase
+const HELP: &str = concat!(
+    pose_help!(),
+    "\n\n",
+    scene_help!(),
+    r#"
 
 PICTURE
   Left: top view from above (+Z up the page, +X left, 0.5 m grid, dashed 1 m ray disc).
@@ -39,14 +30,14 @@ PICTURE
   with IIW ~0; misses not drawn. Contact spheres are filled with the touched label's colour.
 
 EXAMPLE
-  interfacerays render --scene builtin:chair_desk --pose builtin:seated --out frame.png"#;
+  interfacerays render --scene builtin:chair_desk --pose builtin:seated --out frame.png"#
+);
 
 #[derive(Debug, clap::Args)]
-#[command(after_long_help = POSE_HELP)]
+#[command(after_long_help = HELP)]
 pub struct Args {
-    /// Scene: a glTF/OBJ file, or builtin:chair_desk | builtin:chair | builtin:empty.
-    #[arg(long)]
-    pub scene: String,
+    #[command(flatten)]
+    pub scene: SceneArgs,
     /// Pose JSON file (format in --help), or builtin:seated | builtin:standing. Without a pose
     /// only the scene and the rays are drawn.
     #[arg(long)]
@@ -70,19 +61,6 @@ pub struct Args {
     /// Title in the top-left corner (default: scene, pose and contacts).
     #[arg(long)]
     pub title: Option<String>,
-}
-
-fn parse_root(s: &str) -> Result<Root, String> {
-    let parts: Vec<&str> = s.split(',').map(str::trim).collect();
-    let nums: Result<Vec<f32>, _> = parts.iter().map(|p| p.parse::<f32>()).collect();
-    match nums.as_deref() {
-        Ok([x, z, yaw]) if [x, z, yaw].iter().all(|v| v.is_finite()) => {
-            Ok(Root::new(*x, *z, yaw.to_radians()))
-        }
-        _ => Err(format!(
-            "expected X,Z,YAW (three finite numbers), got '{s}'"
-        )),
-    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -110,7 +88,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     {
         bail!("--extent must be a positive number of metres, got {extent}");
     }
-    let scene = load_scene(&args.scene)?;
+    let scene = args.scene.load()?;
     let pose = args.pose.as_deref().map(load_pose).transpose()?;
     let (height, global) = match &pose {
         Some((s, g)) => (s.height, Some(g)),
@@ -127,7 +105,7 @@ pub fn run(args: Args) -> anyhow::Result<()> {
         .map(|(g, c)| Iiw::sense(&rays, g, &root, c, height));
 
     let title = args.title.clone().unwrap_or_else(|| {
-        let mut t = args.scene.clone();
+        let mut t = args.scene.scene.clone();
         if let Some(p) = &args.pose {
             t = format!("{t} + {p}");
         }
@@ -150,23 +128,38 @@ pub fn run(args: Args) -> anyhow::Result<()> {
     if let Some(side) = args.extent {
         opts.extent = Extent::Fixed { side };
     }
-    let svg_text = || render::svg(&frame, &opts);
-    match format {
-        Format::Png => {
-            let bytes = render::png(&frame, &opts)
-                .with_context(|| format!("{}: rendering failed", args.out.display()))?;
-            write(&args.out, &bytes)?;
-        }
-        Format::Svg => write(&args.out, svg_text().as_bytes())?,
-    }
-    if let Some(path) = &args.svg {
-        write(path, svg_text().as_bytes())?;
+    // Everything is rendered before anything is written, and each file appears whole or not
+    // at all: a failed run leaves no partial picture behind.
+    let main = match format {
+        Format::Png => render::png(&frame, &opts)
+            .with_context(|| format!("{}: rendering failed", args.out.display()))?,
+        Format::Svg => render::svg(&frame, &opts).into_bytes(),
+    };
+    let svg = args
+        .svg
+        .as_ref()
+        .map(|path| (path, render::svg(&frame, &opts).into_bytes()));
+    write_whole(&args.out, &main)?;
+    if let Some((path, bytes)) = svg {
+        write_whole(path, &bytes)?;
     }
     Ok(())
 }
 
-fn write(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
-    std::fs::write(path, bytes).with_context(|| format!("{}: cannot write", path.display()))
+/// Write `bytes` to a temporary file beside `path`, then rename it into place.
+fn write_whole(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
+    let name = path
+        .file_name()
+        .with_context(|| format!("{}: not a file name", path.display()))?;
+    let mut tmp_name = std::ffi::OsString::from(".");
+    tmp_name.push(name);
+    tmp_name.push(format!(".{}.tmp", std::process::id()));
+    let tmp = path.with_file_name(tmp_name);
+    let result = std::fs::write(&tmp, bytes).and_then(|()| std::fs::rename(&tmp, path));
+    if result.is_err() {
+        let _ = std::fs::remove_file(&tmp);
+    }
+    result.with_context(|| format!("{}: cannot write", path.display()))
 }
 
 /// "contact: base=chair spine=- rh=desk …" for the title.
@@ -186,166 +179,22 @@ fn contact_summary(c: &ContactLabels) -> String {
     format!("contact: {}", parts.join(" "))
 }
 
-/// The scene named on the command line.
-fn load_scene(spec: &str) -> anyhow::Result<Scene> {
-    if let Some(name) = spec.strip_prefix("builtin:") {
-        return builtin_scene(name);
-    }
-    let path = Path::new(spec);
-    // import: crate::scene::import::load_path(path, &ImportOptions::default())
-    //         .with_context(|| format!("{}: cannot load scene", path.display()))
-    // (the glTF/OBJ importer is wired here at merge; until then files are refused)
-    bail!(
-        "{}: scene files need the glTF/OBJ importer, which is not built in yet; use builtin:chair_desk, builtin:chair or builtin:empty",
-        path.display()
-    )
-}
-
-/// Built-in scenes: a chair facing +Z at the origin (seat top 0.45 m), optionally a desk in
-/// front of it (top 0.75 m), made of boxes.
-pub fn builtin_scene(name: &str) -> anyhow::Result<Scene> {
-    let meshes = match name {
-        "empty" => Vec::new(),
-        "chair" => vec![chair()],
-        "chair_desk" => vec![chair(), desk()],
-        _ => bail!(
-            "builtin:{name}: unknown scene; expected builtin:chair_desk, builtin:chair or builtin:empty"
-        ),
-    };
-    Scene::build(&format!("builtin:{name}"), meshes, &SceneLimits::default())
-        .with_context(|| format!("builtin:{name}"))
-}
-
-/// Seat 0.46 × 0.45 m at 0.41–0.45 m, four legs, a backrest behind (−Z) up to 0.95 m.
-fn chair() -> Mesh {
-    let mut m = Mesh::new("chair", Label::Chair);
-    let (x0, x1, z0, z1) = (-0.23, 0.23, -0.25, 0.2);
-    m.push_box(vec3(x0, 0.41, z0), vec3(x1, 0.45, z1));
-    let leg = 0.04;
-    for (x, z) in [
-        (x0, z0),
-        (x1 - leg, z0),
-        (x0, z1 - leg),
-        (x1 - leg, z1 - leg),
-    ] {
-        m.push_box(vec3(x, 0.0, z), vec3(x + leg, 0.41, z + leg));
-    }
-    m.push_box(vec3(x0, 0.45, z0), vec3(x1, 0.95, z0 + 0.04));
-    m
-}
-
-/// Top 1.2 × 0.7 m at 0.72–0.75 m, its front edge 0.3 m in front of the chair's centre.
-fn desk() -> Mesh {
-    let mut m = Mesh::new("desk", Label::Desk);
-    let (x0, x1, z0, z1) = (-0.6, 0.6, 0.3, 1.0);
-    m.push_box(vec3(x0, 0.72, z0), vec3(x1, 0.75, z1));
-    let leg = 0.05;
-    for (x, z) in [
-        (x0, z0),
-        (x1 - leg, z0),
-        (x0, z1 - leg),
-        (x1 - leg, z1 - leg),
-    ] {
-        m.push_box(vec3(x, 0.0, z), vec3(x + leg, 0.72, z + leg));
-    }
-    m
-}
-
-/// A pose file or a built-in pose: the skeleton and its world pose.
-fn load_pose(spec: &str) -> anyhow::Result<(Skeleton, GlobalPose)> {
-    if let Some(name) = spec.strip_prefix("builtin:") {
-        let s = Skeleton::default();
-        let pose = builtin_pose(&s, name)?;
-        let g = s.forward(&pose);
-        return Ok((s, g));
-    }
-    let text = std::fs::read_to_string(spec).with_context(|| format!("{spec}: cannot read"))?;
-    let f = pose_file::parse(&text).with_context(|| format!("{spec}: bad pose file"))?;
-    Ok((f.skeleton, f.global))
-}
-
-/// Built-in poses for the built-in scenes: `seated` (on the chair, hands on the desk) and
-/// `standing` (arms down, in front of the chair).
-pub fn builtin_pose(s: &Skeleton, name: &str) -> anyhow::Result<Pose> {
-    match name {
-        "seated" => Ok(seated_at_desk(s)),
-        "standing" => {
-            let mut p = s.rest_pose();
-            p.hips.z = 0.45;
-            p.rotations[Joint::LeftArm.index()] = Quat::from_rotation_z(-75f32.to_radians());
-            p.rotations[Joint::RightArm.index()] = Quat::from_rotation_z(75f32.to_radians());
-            Ok(p)
-        }
-        _ => bail!("builtin:{name}: unknown pose; expected builtin:seated or builtin:standing"),
-    }
-}
-
-/// Sitting on the built-in chair (pelvis 8 cm above the seat), thighs forward, shins down, feet
-/// on the ground, torso leaning a little forward, both hands on the desk top.
-fn seated_at_desk(s: &Skeleton) -> Pose {
-    let mut p = s.rest_pose();
-    p.hips = vec3(0.0, 0.53, -0.05);
-    for (hip, knee) in [
-        (Joint::LeftUpLeg, Joint::LeftLeg),
-        (Joint::RightUpLeg, Joint::RightLeg),
-    ] {
-        // Hip flexion 90° puts the thigh forward; the knee bends it back down.
-        p.rotations[hip.index()] = Quat::from_rotation_x(-90f32.to_radians());
-        p.rotations[knee.index()] = Quat::from_rotation_x(90f32.to_radians());
-    }
-    p.rotations[Joint::Spine.index()] = Quat::from_rotation_x(8f32.to_radians());
-    p.rotations[Joint::Spine2.index()] = Quat::from_rotation_x(4f32.to_radians());
-    p.rotations[Joint::Neck.index()] = Quat::from_rotation_x(-6f32.to_radians());
-    // Palms 3 cm above the desk top (0.75 m), shoulder-width apart, elbows out and down.
-    for (arm, fore, hand, side) in [
-        (Joint::LeftArm, Joint::LeftForeArm, Joint::LeftHand, 1.0),
-        (Joint::RightArm, Joint::RightForeArm, Joint::RightHand, -1.0),
-    ] {
-        let target = vec3(0.2 * side, 0.78, 0.5);
-        let g = s.forward(&p);
-        let shoulder = g.position(arm);
-        let (a, b) = (
-            s.offsets[fore.index()].length(),
-            s.offsets[hand.index()].length(),
-        );
-        let elbow = two_bone_elbow(shoulder, target, a, b, vec3(side, -1.0, 0.0));
-        aim(s, &mut p, arm, fore, elbow);
-        aim(s, &mut p, fore, hand, target);
-    }
-    p
-}
-
-/// Elbow position of a two-bone chain (lengths a, b) from `root` reaching for `target`, bent
-/// toward `pole`.
-fn two_bone_elbow(root: Vec3, target: Vec3, a: f32, b: f32, pole: Vec3) -> Vec3 {
-    let d = target - root;
-    let dist = d.length().clamp(1e-4, (a + b) * 0.999);
-    let dir = d.normalize_or(Vec3::Z);
-    let cos = ((a * a + dist * dist - b * b) / (2.0 * a * dist)).clamp(-1.0, 1.0);
-    let bend = (pole - dir * pole.dot(dir)).normalize_or(Vec3::NEG_Y);
-    root + dir * a * cos + bend * a * (1.0 - cos * cos).sqrt()
-}
-
-/// Turn `joint` so that its `child` lies toward `toward` (world), by the smallest rotation.
-fn aim(s: &Skeleton, p: &mut Pose, joint: Joint, child: Joint, toward: Vec3) {
-    let g = s.forward(p);
-    let now = g.position(child) - g.position(joint);
-    let want = toward - g.position(joint);
-    let turn = Quat::from_rotation_arc(now.normalize(), want.normalize());
-    let world = turn * g.rotations[joint.index()];
-    let parent = joint
-        .parent()
-        .map_or(Quat::IDENTITY, |j| g.rotations[j.index()]);
-    p.rotations[joint.index()] = (parent.inverse() * world).normalize();
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::cli::scene_args::builtin_scene;
+    use crate::render::pose_file;
+    use crate::scene::SceneLimits;
+    use crate::skeleton::{Joint, Skeleton};
+    use glam::vec3;
+
+    fn chair_desk() -> crate::scene::Scene {
+        builtin_scene("chair_desk", &SceneLimits::default()).unwrap()
+    }
 
     fn args(out: PathBuf) -> Args {
         Args {
-            scene: "builtin:chair_desk".into(),
+            scene: SceneArgs::new("builtin:chair_desk"),
             pose: Some("builtin:seated".into()),
             out,
             root: None,
@@ -358,7 +207,7 @@ mod tests {
 
     #[test]
     fn builtin_seated_pose_touches_chair_desk_and_ground() {
-        let scene = builtin_scene("chair_desk").unwrap();
+        let scene = chair_desk();
         let s = Skeleton::default();
         let g = s.forward(&builtin_pose(&s, "seated").unwrap());
         let c = ContactLabels::sense(&scene, &g, s.height);
@@ -373,7 +222,7 @@ mod tests {
         // The palms really are where the IK put them.
         let lh = g.position(Joint::LeftHand);
         assert!((lh - vec3(0.2, 0.78, 0.5)).length() < 1e-3, "{lh}");
-        assert!(builtin_scene("sofa").is_err() && builtin_pose(&s, "lying").is_err());
+        assert!(builtin_pose(&s, "lying").is_err());
     }
 
     #[test]
@@ -411,11 +260,17 @@ mod tests {
         let msg = format!("{e:#}");
         assert!(msg.contains("pose.json") && msg.contains("Elbow"), "{msg}");
         let e = run(Args {
-            scene: "room.glb".into(),
+            scene: SceneArgs::new("room.glb"),
             ..args(dir.path().join("f.png"))
         })
         .unwrap_err();
         assert!(format!("{e:#}").contains("room.glb"));
+        let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
+        assert_eq!(
+            names.len(),
+            1,
+            "only pose.json, no partial pictures: {names:?}"
+        );
     }
 
     #[test]
@@ -428,14 +283,5 @@ mod tests {
             let d = f.global.position(j).distance(g.position(j));
             assert!(d < 1e-3, "{j:?} is {d} m off");
         }
-    }
-
-    #[test]
-    fn root_argument_is_metres_and_degrees() {
-        let r = parse_root("-1, 2.5, 90").unwrap();
-        assert_eq!(r.position, vec3(-1.0, 0.0, 2.5));
-        assert!((r.yaw - std::f32::consts::FRAC_PI_2).abs() < 1e-6);
-        assert!(parse_root("1,2").is_err() && parse_root("1,2,x").is_err());
-        assert!(parse_root("1,2,inf").is_err());
     }
 }
