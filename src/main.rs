@@ -16,7 +16,7 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Print the 540 InterFaceRays (and with a pose: contacts and IIW) for a scene and root.
+    /// Print the 540 InterFaceRays (with a pose also contacts, IIW, key pose) for a scene and root.
     Rays(cli::rays::Args),
     /// Draw one frame: furniture, skeleton and rays coloured by IIW, top and side views.
     Render(cli::render::Args),

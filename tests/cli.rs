@@ -423,3 +423,33 @@ fn render_leaves_no_file_when_the_pose_is_bad() {
         .collect();
     assert_eq!(left, ["pose.json"], "nothing but the pose file");
 }
+
+#[test]
+fn docs_worked_example_holds() {
+    let v = json(&[
+        "rays",
+        "--scene",
+        "builtin:chair",
+        "--root",
+        "0,0,0",
+        "--json",
+    ]);
+    assert_eq!(ray(&v, 0)["label"], "chair");
+    assert!((point(&v, 0)[1] - 0.45).abs() < 1e-5);
+    assert_eq!(ray(&v, 1)["label"], "ground");
+    assert_eq!(ray(&v, 143)["label"], "null");
+    let t = json(&[
+        "rays",
+        "--scene",
+        "builtin:empty",
+        "--root",
+        "1,2,90",
+        "--json",
+    ]);
+    assert_eq!(t["root"]["yaw_deg"], 90.0);
+    let p = point(&t, 3);
+    assert!(p[0].abs() < 1e-5 && p[1].abs() < 1e-5 && (p[2] - 4.0 / 7.0).abs() < 1e-5);
+    let doc =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/docs/SENSING.md")).unwrap();
+    assert!(doc.contains("0.44999695") && doc.contains("0.57142854"));
+}
