@@ -371,12 +371,12 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
     let lap = seated_hips
         .map(|hips| [1.0f32, -1.0].map(|x| hips + Vec3::new(x * 0.11 * s, 0.10 * s, 0.27 * s)));
     if let Some(lap) = lap {
-        for side in 0..2 {
-            plan.hands[side].push(HandGoal {
+        for (goals, &at) in plan.hands.iter_mut().zip(&lap) {
+            goals.push(HandGoal {
                 t0: t_down + 0.2,
                 t1: t_leave - 0.2,
                 blend: 0.6,
-                motion: HandMotion::Fixed(lap[side]),
+                motion: HandMotion::Fixed(at),
                 touches: None,
             });
         }
@@ -415,7 +415,7 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
                 let d = desk.expect("adapt keeps desk activities only with a desk");
                 let near = d.center.z - z_half_extent(d);
                 let half_w = d.half_u.x.abs() + d.half_v.x.abs();
-                for side in 0..2 {
+                for (side, goal) in goals.iter_mut().enumerate() {
                     let writing = activity == Activity::WriteOnDesk && side == write_side;
                     let x = (hand_x(side) * if writing { 0.1 } else { 0.18 } * s)
                         .clamp(-half_w + 0.08, half_w - 0.08);
@@ -435,17 +435,16 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
                     } else {
                         HandMotion::Fixed(wrist)
                     };
-                    goals[side] = Some((motion, d.label));
+                    *goal = Some((motion, d.label));
                 }
                 gaze = gaze.or(Some(d.center));
             }
             Activity::HandsOnBed => {
                 if let Some(hips) = seated_hips {
-                    for side in 0..2 {
+                    for (side, goal) in goals.iter_mut().enumerate() {
                         let x = hips.x + hand_x(side) * 0.3 * s;
                         if let Some(top) = surface_point(scene, x, hips.z + 0.1 * s, Label::Bed) {
-                            goals[side] =
-                                Some((HandMotion::Fixed(top + Vec3::Y * rest), Label::Bed));
+                            *goal = Some((HandMotion::Fixed(top + Vec3::Y * rest), Label::Bed));
                         }
                     }
                 }
