@@ -20,6 +20,8 @@ enum Command {
     Rays(cli::rays::Args),
     /// Draw one frame: furniture, skeleton and rays coloured by IIW, top and side views.
     Render(cli::render::Args),
+    /// Generate the synthetic dataset: safetensors shards + manifest.json (docs/DATA.md).
+    Synth(cli::synth::Args),
 }
 
 fn main() -> std::process::ExitCode {
@@ -27,6 +29,7 @@ fn main() -> std::process::ExitCode {
     let result = match cli.command {
         Command::Rays(a) => cli::rays::run(a),
         Command::Render(a) => cli::render::run(a),
+        Command::Synth(a) => cli::synth::run(a),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

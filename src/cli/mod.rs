@@ -5,3 +5,4 @@ pub mod pose_args;
 pub mod rays;
 pub mod render;
 pub mod scene_args;
+pub mod synth;

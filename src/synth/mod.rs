@@ -3,9 +3,11 @@
 
 pub mod catalog;
 pub mod check;
+pub mod dataset;
 pub mod features;
 pub mod furniture;
 pub mod motion;
+pub mod pairs;
 pub mod preview;
 pub mod script;
 

@@ -64,3 +64,40 @@ pub fn sheet_png(rows: &[Vec<tiny_skia::Pixmap>], columns: usize) -> Result<Vec<
     let cells: Vec<tiny_skia::Pixmap> = rows.iter().flatten().cloned().collect();
     sheet::tile_png(&cells, columns)
 }
+
+/// One row per layout kind (train split, first clip that passes the checks for `seed`), `n`
+/// frames each.
+pub fn catalog_sheet(seed: u64, n: usize, size: u32) -> Result<Vec<u8>, RenderError> {
+    use crate::synth::catalog::sample_script;
+    use crate::synth::check::check;
+    use crate::synth::furniture::{Layout, LayoutKind, Split};
+    use crate::synth::motion::perform::perform;
+    use crate::synth::script::bind;
+    use rand::SeedableRng;
+    let mut rows = Vec::new();
+    for kind in LayoutKind::ALL {
+        for attempt in 0..20u64 {
+            let mut rng =
+                rand_chacha::ChaCha8Rng::seed_from_u64(seed * 1000 + kind as u64 * 50 + attempt);
+            let layout = Layout::sample(kind, Split::Train, &mut rng);
+            let Ok(scene) = layout.scene() else { continue };
+            let script = sample_script(kind, Split::Train, &mut rng);
+            let Ok(b) = bind(&script, &layout, &scene) else {
+                continue;
+            };
+            let clip = perform(&b.plan);
+            if !check(&clip, &scene).0.failures().is_empty() {
+                continue;
+            }
+            rows.push(clip_cells(
+                &clip,
+                &scene,
+                &spread(&clip, n),
+                size,
+                kind.name(),
+            )?);
+            break;
+        }
+    }
+    sheet_png(&rows, n)
+}
