@@ -519,10 +519,10 @@ pub fn generate(
     cfg: &DatasetConfig,
     progress: &(dyn Fn(Progress) + Sync),
 ) -> Result<Summary, DatasetError> {
-    if !(cfg.hours > 0.0) {
+    if !cfg.hours.is_finite() || cfg.hours <= 0.0 {
         return Err(DatasetError::Hours(cfg.hours));
     }
-    if !(cfg.test_minutes >= 0.0) {
+    if !cfg.test_minutes.is_finite() || cfg.test_minutes < 0.0 {
         return Err(DatasetError::TestMinutes(cfg.test_minutes));
     }
     if cfg.shard_frames == 0 {
