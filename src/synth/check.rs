@@ -14,9 +14,15 @@ pub const MAX_PENETRATION: f32 = 0.02;
 pub const MAX_FOOT_SLIDING: f32 = 0.02;
 pub const MAX_SEAT_GAP: f32 = 0.03;
 pub const MIN_CONTACT_AGREEMENT: f32 = 0.95;
-/// A toe on the ground (its contact sphere touches the floor) moving horizontally faster than
-/// this slides (FS, DESIGN §2), m/s.
+/// A toe on the ground moving horizontally faster than this slides (FS, DESIGN §2), m/s.
 pub const SLIDE_SPEED: f32 = 0.01;
+/// A toe-base joint is on the ground below this height, metres for a 1.8 m body (its rest
+/// height is 0.02 m): 2 cm of tolerance over the planted toe.
+pub const TOE_GROUND_HEIGHT: f32 = 0.04;
+
+/// Smoothness bounds: no joint moves faster or accelerates harder than this (no pops).
+pub const MAX_JOINT_SPEED: f32 = 6.0;
+pub const MAX_JOINT_ACCELERATION: f32 = 150.0;
 
 /// What the checks measured on one clip.
 #[derive(Clone, Debug, Default, PartialEq, Serialize)]
@@ -32,6 +38,11 @@ pub struct ClipReport {
     pub max_seat_gap: f32,
     /// Frames where a knee or elbow bends the wrong way.
     pub bad_bends: usize,
+    /// Fastest joint, m/s, and hardest acceleration, m/s², over the clip.
+    pub max_joint_speed: f32,
+    pub max_joint_acceleration: f32,
+    /// Where the hardest acceleration is: (frame, joint name).
+    pub worst_acceleration: Option<(usize, &'static str)>,
     /// Share of frames where all six sensed contacts equal the intended ones.
     pub contact_agreement: f32,
     /// Per-effector share of agreeing frames, `Effector` order.
@@ -58,6 +69,14 @@ impl ClipReport {
             f.push(format!(
                 "seat gap {:.3} m > {MAX_SEAT_GAP}",
                 self.max_seat_gap
+            ));
+        }
+        if self.max_joint_speed > MAX_JOINT_SPEED
+            || self.max_joint_acceleration > MAX_JOINT_ACCELERATION
+        {
+            f.push(format!(
+                "jerky motion: joint speed {:.2} m/s (≤ {MAX_JOINT_SPEED}), acceleration {:.1} m/s² (≤ {MAX_JOINT_ACCELERATION})",
+                self.max_joint_speed, self.max_joint_acceleration
             ));
         }
         if self.bad_bends > 0 {
@@ -90,10 +109,9 @@ pub fn check(clip: &Clip, scene: &Scene) -> (ClipReport, Vec<ContactLabels>) {
     let mut agree = [0usize; EFFECTOR_COUNT];
     let mut sliding = 0usize;
     let mut prev_toes: Option<[Vec3; 2]> = None;
-    let toe_r = CONTACT_SENSORS
-        .iter()
-        .find(|s| s.joint == Joint::LeftToeBase)
-        .map_or(0.07, |s| s.radius(h));
+    let mut prev_pos: Option<[Vec3; crate::skeleton::JOINT_COUNT]> = None;
+    let mut prev_vel: Option<[Vec3; crate::skeleton::JOINT_COUNT]> = None;
+    let toe_ground = TOE_GROUND_HEIGHT * h / 1.8;
     let pelvis_r = CONTACT_SENSORS[0].radius(h);
     for (i, pose) in clip.poses.iter().enumerate() {
         let g = clip.skeleton.forward(pose);
@@ -106,13 +124,29 @@ pub fn check(clip: &Clip, scene: &Scene) -> (ClipReport, Vec<ContactLabels>) {
                 r.worst_penetration = Some((i, s.joint.name()));
             }
         }
+        if let Some(pp) = prev_pos {
+            let vel: [Vec3; crate::skeleton::JOINT_COUNT] =
+                std::array::from_fn(|j| (g.positions[j] - pp[j]) * clip.fps);
+            for (j, v) in vel.iter().enumerate() {
+                r.max_joint_speed = r.max_joint_speed.max(v.length());
+                if let Some(pv) = prev_vel {
+                    let a = (*v - pv[j]).length() * clip.fps;
+                    if a > r.max_joint_acceleration {
+                        r.max_joint_acceleration = a;
+                        r.worst_acceleration = Some((i, Joint::NAMES[j]));
+                    }
+                }
+            }
+            prev_vel = Some(vel);
+        }
+        prev_pos = Some(g.positions);
         let toes = [
             g.position(Joint::LeftToeBase),
             g.position(Joint::RightToeBase),
         ];
         if let Some(prev) = prev_toes {
             for k in 0..2 {
-                let on_ground = toes[k].y < toe_r;
+                let on_ground = toes[k].y < toe_ground;
                 // Sliding is motion along the floor; lifting or setting down is not.
                 let d = toes[k] - prev[k];
                 if on_ground && d.with_y(0.0).length() * clip.fps > SLIDE_SPEED {

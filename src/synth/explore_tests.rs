@@ -23,6 +23,10 @@ fn explore_kinds() {
                     let clip = perform(&b.plan);
                     let (r, _) = check(&clip, &scene);
                     let f = r.failures();
+                    println!(
+                        "      speed {:.2} acc {:.1} at {:?} {kind:?} seed {seed}",
+                        r.max_joint_speed, r.max_joint_acceleration, r.worst_acceleration
+                    );
                     if f.is_empty() {
                         ok += 1
                     } else {
@@ -137,8 +141,23 @@ fn explore_one() {
         r.failures(),
         r.worst_penetration
     );
-    let w = r.worst_penetration.map_or(clip.len() / 2, |x| x.0);
-    let frames = [w.saturating_sub(20), w.saturating_sub(8), w, w + 8];
+    let w = if std::env::var_os("EXPLORE_ACC").is_some() {
+        r.worst_acceleration.map_or(0, |x| x.0)
+    } else {
+        r.worst_penetration.map_or(clip.len() / 2, |x| x.0)
+    };
+    println!("worst acc {:?} {}", r.worst_acceleration, clip.segments[w]);
+    for i in w.saturating_sub(3)..(w + 3).min(clip.len()) {
+        let g = clip.global(i);
+        println!(
+            "{i} {} knee {:.3} ankle {:.3} hips {:.3}",
+            clip.segments[i],
+            g.position(crate::skeleton::Joint::LeftLeg),
+            g.position(crate::skeleton::Joint::LeftFoot),
+            g.position(crate::skeleton::Joint::Hips)
+        );
+    }
+    let frames = [w.saturating_sub(2), w.saturating_sub(1), w, w + 1];
     let cells = super::preview::clip_cells(&clip, &scene, &frames, 360, kind.name()).unwrap();
     std::fs::write(
         "/tmp/explore-one.png",

@@ -51,8 +51,8 @@ pub struct BodyTargets {
     pub hands: [HandTarget; 2],
     /// Forward swing of hanging arms, metres at the wrist (walking).
     pub arm_swing: [f32; 2],
-    /// A point the head turns toward, if any.
-    pub look_at: Option<Vec3>,
+    /// A point the head turns toward, and how much (0..1: blends gaze in and out smoothly).
+    pub look_at: Option<(Vec3, f32)>,
 }
 
 /// Share of the trunk lean (beyond the base pelvis tilt) taken by the pelvis.
@@ -84,14 +84,15 @@ pub fn solve(skel: &Skeleton, t: &BodyTargets, scratch: &mut GlobalPose) -> Pose
     }
     skel.forward_into(&pose, scratch);
 
-    if let Some(target) = t.look_at {
+    if let Some((target, weight)) = t.look_at {
         let neck = scratch.rotations[Joint::Neck.index()];
         let from = scratch.position(Joint::Head);
         // Gaze in the neck's frame, clamped to a comfortable range.
         let d = (neck.inverse() * (target - from)).normalize_or(Vec3::Z);
         let gaze_yaw = d.x.atan2(d.z).clamp(-1.0, 1.0);
         let gaze_pitch = (-d.y).asin().clamp(-0.5, 0.7);
-        let half = Quat::from_rotation_y(gaze_yaw * 0.5) * Quat::from_rotation_x(gaze_pitch * 0.5);
+        let w = 0.5 * weight.clamp(0.0, 1.0);
+        let half = Quat::from_rotation_y(gaze_yaw * w) * Quat::from_rotation_x(gaze_pitch * w);
         pose.rotations[Joint::Neck.index()] = half;
         pose.rotations[Joint::Head.index()] = half;
     }
@@ -135,10 +136,19 @@ pub fn solve(skel: &Skeleton, t: &BodyTargets, scratch: &mut GlobalPose) -> Pose
         let mut foot = t.feet[side];
         let h = scratch.position(hip);
         let l = reach(knee, ankle);
-        // Smallest heel-off that lets the leg reach.
+        // Smallest heel-off that lets the leg reach (bisection: a continuous roll, no steps).
         let mut pitch = 0.0;
-        while pitch < MAX_HEEL_OFF && heel_off(skel, &foot, toe, pitch).distance(h) > l {
-            pitch += 0.02;
+        if heel_off(skel, &foot, toe, 0.0).distance(h) > l {
+            let (mut lo, mut hi) = (0.0, MAX_HEEL_OFF);
+            for _ in 0..20 {
+                let mid = 0.5 * (lo + hi);
+                if heel_off(skel, &foot, toe, mid).distance(h) > l {
+                    lo = mid;
+                } else {
+                    hi = mid;
+                }
+            }
+            pitch = hi;
         }
         if pitch > 0.0 {
             foot.ankle = heel_off(skel, &foot, toe, pitch);
@@ -147,7 +157,9 @@ pub fn solve(skel: &Skeleton, t: &BodyTargets, scratch: &mut GlobalPose) -> Pose
         let l1 = skel.offsets[knee.index()].length();
         let l2 = skel.offsets[ankle.index()].length();
         let foot_fwd = Quat::from_rotation_y(foot.yaw) * Vec3::Z;
-        let pole = (foot_fwd + fwd).normalize_or(fwd);
+        // Knees follow the body more than the foot: a foot turned against the body mid-turn
+        // must not flip the knee to the other side.
+        let pole = (fwd + foot_fwd * 0.5).normalize_or(fwd);
         let (k, a) = two_bone(h, foot.ankle, l1, l2, pole);
         let g_thigh = from_yz(h - k, pole);
         let g_shin = from_yz(k - a, pole);

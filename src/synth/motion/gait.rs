@@ -16,6 +16,8 @@ enum FootState {
     Swing {
         from: Vec3,
         from_yaw: f32,
+        /// Toe roll at lift-off, unrolled during the first part of the swing.
+        from_pitch: f32,
         to: Vec3,
         to_yaw: f32,
         t0: f32,
@@ -53,8 +55,11 @@ pub struct Gait {
 const HALF_WIDTH: f32 = 0.1;
 /// Ankle height of a planted foot, metres for a 1.8 m body (the rest pose's).
 const ANKLE_HEIGHT: f32 = 0.08;
+/// Toe roll at lift-off while walking, radians, and the share of the cycle it builds up over.
+const MAX_ROLL: f32 = 0.45;
+const ROLL_SHARE: f32 = 0.25;
 /// Share of the cycle each foot spends in the air.
-const SWING_SHARE: f32 = 0.4;
+const SWING_SHARE: f32 = 0.42;
 
 impl Gait {
     pub fn new(height: f32, root: &RootState) -> Gait {
@@ -132,14 +137,18 @@ impl Gait {
                 };
             }
             frame.feet[side] = match self.feet[side] {
-                FootState::Planted { ankle, yaw } => FootTarget {
-                    ankle,
-                    yaw,
-                    pitch: 0.0,
-                },
+                FootState::Planted { ankle, yaw } => {
+                    let pitch = self.roll(side, speed, cycle);
+                    FootTarget {
+                        ankle: self.rolled(ankle, yaw, pitch),
+                        yaw,
+                        pitch,
+                    }
+                }
                 FootState::Swing {
                     from,
                     from_yaw,
+                    from_pitch,
                     to,
                     to_yaw,
                     t0,
@@ -147,17 +156,19 @@ impl Gait {
                 } => {
                     frame.planted[side] = false;
                     let u = progress(t, t0, t1);
-                    // Lift first, then travel, then set down: no horizontal motion near the floor.
-                    let travel = smoothstep((u - 0.2) / 0.6);
+                    // Lift, travel, set down: the foot only moves along the floor once its toe
+                    // is clear of it (FS), at a speed profile with soft ends and a low peak.
+                    let v = ((u - 0.12) / 0.7).clamp(0.0, 1.0);
+                    let travel = 0.5 * v + 0.5 * smoothstep(v);
                     let dist = from.distance(to);
-                    let lift = (0.3 * dist).clamp(0.08, 0.11) * self.scale;
+                    let lift = (0.3 * dist).clamp(0.06, 0.1) * self.scale;
                     let mut ankle = from.lerp(to, travel);
                     ankle.y =
-                        ANKLE_HEIGHT * self.scale + lift * (std::f32::consts::PI * u).sin().sqrt();
+                        from.y + (to.y - from.y) * travel + lift * (std::f32::consts::PI * u).sin();
                     FootTarget {
                         ankle,
                         yaw: from_yaw + angle_delta(from_yaw, to_yaw) * travel,
-                        pitch: 0.0,
+                        pitch: from_pitch * (1.0 - smoothstep(u / 0.35)),
                     }
                 }
             };
@@ -173,10 +184,38 @@ impl Gait {
         frame
     }
 
+    /// Toe-down roll of a planted foot: it peels off the floor heel first over the last
+    /// quarter cycle before lift-off while walking (the toe stays put), so the swing starts
+    /// from a rolled foot instead of snapping.
+    fn roll(&self, side: usize, speed: f32, cycle: f32) -> f32 {
+        let offset = if side == 0 { 0.0 } else { 0.5 };
+        let x = self.phase - offset;
+        let until_lift = (x.floor() + 1.0 - x) * cycle;
+        let window = ROLL_SHARE * cycle;
+        let walking = ((speed - 0.2) / 0.3).clamp(0.0, 1.0);
+        MAX_ROLL * walking * smoothstep(1.0 - until_lift / window)
+    }
+
+    /// Ankle of a flat foot at `ankle` after rolling onto its toe by `pitch`.
+    fn rolled(&self, ankle: Vec3, yaw: f32, pitch: f32) -> Vec3 {
+        if pitch == 0.0 {
+            return ankle;
+        }
+        let toe = Vec3::new(0.0, -0.06, 0.13) * self.scale;
+        let flat = Quat::from_rotation_y(yaw);
+        let rolled = flat * Quat::from_rotation_x(pitch);
+        ankle + flat * toe - rolled * toe
+    }
+
     fn start_swing(&mut self, side: usize, t: f32, duration: f32, plan: &Plan) {
-        let FootState::Planted { ankle, yaw } = self.feet[side] else {
+        let FootState::Planted { ankle: flat, yaw } = self.feet[side] else {
             return;
         };
+        let speed = plan.root_at(t).speed;
+        let pitch = self
+            .roll(side, speed, 2.0 / self.cadence(speed))
+            .max(MAX_ROLL * ((speed - 0.2) / 0.3).clamp(0.0, 1.0));
+        let ankle = self.rolled(flat, yaw, pitch);
         let land = match plan.root_at(t + duration) {
             r if r.locomotion => r,
             r => self.last_root.unwrap_or(r),
@@ -184,12 +223,13 @@ impl Gait {
         // Land half a step ahead of the pelvis (a step is speed / cadence long).
         let ahead = 0.5 * land.speed / self.cadence(land.speed);
         let (to, to_yaw) = self.neutral(side, &land, ahead);
-        if to.distance(ankle) < 0.03 * self.scale && angle_delta(yaw, to_yaw).abs() < 0.1 {
+        if to.distance(flat) < 0.03 * self.scale && angle_delta(yaw, to_yaw).abs() < 0.1 {
             return;
         }
         self.feet[side] = FootState::Swing {
             from: ankle,
             from_yaw: yaw,
+            from_pitch: pitch,
             to,
             to_yaw,
             t0: t,

@@ -301,11 +301,19 @@ impl Plan {
         (lean, drop, touch)
     }
 
-    pub fn gaze_at(&self, t: f32) -> Option<Vec3> {
-        self.gaze
-            .iter()
-            .find(|g| t >= g.t0 && t <= g.t1)
-            .map(|g| g.at)
+    /// Gaze target at t with its blend weight: goals fade in and out over 0.5 s, and
+    /// overlapping goals blend, so the head never snaps to a new target.
+    pub fn gaze_at(&self, t: f32) -> Option<(Vec3, f32)> {
+        let mut sum = Vec3::ZERO;
+        let mut total = 0.0f32;
+        let mut weight = 0.0f32;
+        for g in self.gaze.iter().filter(|g| t >= g.t0 && t <= g.t1) {
+            let w = window(t, g.t0, g.t1, 0.5);
+            sum += g.at * w;
+            total += w;
+            weight = weight.max(w);
+        }
+        (total > 1e-6).then(|| (sum / total, weight))
     }
 }
 
