@@ -1,0 +1,17 @@
+//! Motion clips in and out of the service (DESIGN §3 `motion/`).
+//!
+//! - [`bvh`]: Biovision Hierarchy files — parse any rig ([`bvh::parse`], [`bvh::BvhImport`]
+//!   for units and axes), write canonical clips ([`bvh::write_canonical`]).
+//! - [`clip`]: format-neutral clips — [`clip::MotionClip`] (world transforms of any source rig)
+//!   mapped onto the canonical skeleton with a rest-pose correction, and
+//!   [`clip::CanonicalClip`] (canonical local poses).
+//! - [`json`]: the JSON clip format of canonical poses.
+//!
+//! Pure and synchronous, like `skeleton`: no I/O beyond the `Write` the caller hands in.
+
+pub mod bvh;
+pub mod clip;
+pub mod json;
+
+#[cfg(test)]
+mod tests;
