@@ -381,11 +381,12 @@ pub fn parse(name: &str, text: &str) -> Result<BvhFile, BvhError> {
     // Tokenise the hierarchy, up to the MOTION keyword.
     let mut toks = Vec::new();
     let mut motion_line = None;
-    'lines: for (i, line) in lines.iter().enumerate() {
+    for (i, line) in lines.iter().enumerate() {
         let start = toks.len();
         tokenize_line(line, i + 1, &mut toks);
-        if let Some(k) = toks[start..].iter().position(|t| t.s == "MOTION") {
-            if let Some(extra) = toks.get(start + k + 1) {
+        // MOTION starts a line, as every exporter writes it (and Blender requires).
+        if toks.get(start).is_some_and(|t| t.s == "MOTION") {
+            if let Some(extra) = toks.get(start + 1) {
                 return Err(BvhError {
                     file: name.to_string(),
                     line: i + 1,
@@ -395,9 +396,9 @@ pub fn parse(name: &str, text: &str) -> Result<BvhFile, BvhError> {
                     },
                 });
             }
-            toks.truncate(start + k);
+            toks.truncate(start);
             motion_line = Some(i);
-            break 'lines;
+            break;
         }
     }
     let mut p = Parser {
@@ -920,8 +921,11 @@ impl BvhFile {
             writeln!(w, "{pad}{keyword} {}", j.name)?;
             writeln!(w, "{pad}{{")?;
             writeln!(w, "{pad}\tOFFSET {}", fmt_vec(j.offset))?;
-            let names: Vec<&str> = j.channels.iter().map(|c| c.name()).collect();
-            writeln!(w, "{pad}\tCHANNELS {} {}", names.len(), names.join(" "))?;
+            write!(w, "{pad}\tCHANNELS {}", j.channels.len())?;
+            for c in &j.channels {
+                write!(w, " {c}")?;
+            }
+            writeln!(w)?;
             stack.push(i);
         }
         while let Some(open) = stack.pop() {
