@@ -22,6 +22,8 @@ enum Command {
     Render(cli::render::Args),
     /// Generate the synthetic dataset: safetensors shards + manifest.json (docs/DATA.md).
     Synth(cli::synth::Args),
+    /// Make one synthesized clip: BVH (+ JSON, the furniture as GLB, a contact sheet).
+    SynthClip(cli::synth_clip::Args),
 }
 
 fn main() -> std::process::ExitCode {
@@ -30,6 +32,7 @@ fn main() -> std::process::ExitCode {
         Command::Rays(a) => cli::rays::run(a),
         Command::Render(a) => cli::render::run(a),
         Command::Synth(a) => cli::synth::run(a),
+        Command::SynthClip(a) => cli::synth_clip::run(a),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

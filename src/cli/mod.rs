@@ -6,3 +6,4 @@ pub mod rays;
 pub mod render;
 pub mod scene_args;
 pub mod synth;
+pub mod synth_clip;

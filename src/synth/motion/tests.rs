@@ -179,3 +179,34 @@ fn debug_dump() {
         prev = Some(g);
     }
 }
+
+/// Every layout kind yields plausible clips within the dataset writer's attempt budget, and
+/// each accepted clip meets every bound (penetration, FS, seat gap, bends, smoothness, contacts).
+#[test]
+fn every_layout_kind_yields_plausible_clips() {
+    use crate::synth::catalog::sample_script;
+    use crate::synth::dataset::MAX_ATTEMPTS;
+    use crate::synth::furniture::{Layout, LayoutKind, Split};
+    use crate::synth::script::bind;
+    use rand::SeedableRng;
+    for kind in LayoutKind::ALL {
+        for split in [Split::Train, Split::Test] {
+            let accepted = (0..MAX_ATTEMPTS as u64).find_map(|a| {
+                let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(a * 97 + kind as u64);
+                let layout = Layout::sample(kind, split, &mut rng);
+                let scene = layout.scene().ok()?;
+                let script = sample_script(kind, split, &mut rng);
+                let b = bind(&script, &layout, &scene).ok()?;
+                let clip = perform(&b.plan);
+                let (r, _) = check(&clip, &scene);
+                r.failures().is_empty().then_some(r)
+            });
+            let r = accepted.unwrap_or_else(|| {
+                panic!("{kind:?} {split:?}: no plausible clip in {MAX_ATTEMPTS} attempts")
+            });
+            assert!(r.max_penetration <= crate::synth::check::MAX_PENETRATION);
+            assert!(r.foot_sliding <= crate::synth::check::MAX_FOOT_SLIDING);
+            assert!(r.contact_agreement >= crate::synth::check::MIN_CONTACT_AGREEMENT);
+        }
+    }
+}
