@@ -30,7 +30,7 @@ fn explore_kinds() {
                     if f.is_empty() {
                         ok += 1
                     } else {
-                        fails.push(format!("{:?} {}", b.activities, f.join("; ")))
+                        fails.push(format!("seed {seed} {:?} {}", b.activities, f.join("; ")))
                     }
                 }
             }
@@ -164,4 +164,24 @@ fn explore_one() {
         super::preview::sheet_png(&[cells], 2).unwrap(),
     )
     .unwrap();
+}
+
+#[test]
+#[ignore]
+fn explore_seat() {
+    let kind = LayoutKind::Chair;
+    let seed = 4u64;
+    let mut rng = ChaCha8Rng::seed_from_u64(seed * 31 + kind as u64);
+    let layout = Layout::sample(kind, Split::Train, &mut rng);
+    let scene = layout.scene().unwrap();
+    println!("{}", serde_json::to_string(&layout.params).unwrap());
+    println!("{:?}", layout.surface(super::furniture::SurfaceRole::Seat));
+    for z in [-0.1f32, -0.02, 0.0, 0.1] {
+        println!(
+            "z {z}: {:?}",
+            scene.cast_ray(glam::Vec3::new(0.0, 4.0, z), glam::Vec3::NEG_Y)
+        );
+    }
+    let p = glam::Vec3::new(0.0, 0.768, -0.02);
+    println!("closest {:?}", scene.closest_furniture_point(p, 0.3));
 }

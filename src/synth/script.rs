@@ -9,6 +9,7 @@ use super::motion::body::{self, BodyTargets, FootTarget, HandTarget};
 use super::motion::curve::GroundPath;
 use super::motion::plan::{GazeGoal, HandGoal, HandMotion, LeanGoal, Plan, RootSegment};
 use crate::scene::{Label, Scene};
+use crate::sensing::root::wrap_angle;
 use crate::skeleton::{CONTACT_SENSORS, GlobalPose, Joint, Skeleton};
 use glam::{Vec2, Vec3};
 use serde::{Deserialize, Serialize};
@@ -230,30 +231,32 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
     } else {
         None
     };
-    let debug = std::env::var_os("IR_DEBUG_STAND").is_some();
+    // Clear to turn on the spot, and clear along the last 1.5 m of both the approach and the
+    // exit path (feet apart in stride).
     let clear = |p: Vec2| {
-        let path = path_to(p, script.approach, layout.kind);
-        let arrive = heading(path.at(path.length()).1);
-        let turn_ok = clear_to_stand(scene, &skel, p, &[arrive, arrive * 0.5, 0.0], 0.0);
-        let bad = (0..=10).find(|&k| {
-            let (q, tan) = path.at(path.length() - 0.15 * k as f32);
-            !clear_to_stand(scene, &skel, q, &[heading(tan)], 0.25 * s)
-        });
-        if debug {
-            eprintln!(
-                "candidate {p:?}: arrive {arrive:.2} turn_ok {turn_ok} first bad path sample {bad:?}"
-            );
-        }
-        turn_ok && bad.is_none()
+        [script.approach, script.exit].iter().all(|&a| {
+            let path = path_to(p, a, layout.kind);
+            // The heading while on the path's last metre (arriving; leaving is the reverse,
+            // whose turn passes the same angles).
+            let arrive = heading(path.at(path.length()).1);
+            let back = wrap_angle(arrive + PI);
+            clear_to_stand(
+                scene,
+                &skel,
+                p,
+                &[arrive, 0.5 * arrive, back, 0.5 * back, 0.0],
+                0.0,
+            ) && (0..=10).all(|k| {
+                let (q, tan) = path.at(path.length() - 0.15 * k as f32);
+                clear_to_stand(scene, &skel, q, &[heading(tan)], 0.25 * s)
+            })
+        })
     };
     let stand = (0..40)
         .map(|k| Vec2::new(x0, start_z + toward * 0.015 * k as f32))
         .take_while(|p| limit.is_none_or(|l| p.y <= l))
         .find(|p| clear(*p))
         .ok_or(BindError::NoRoomToStand)?;
-    if std::env::var_os("IR_DEBUG_STAND").is_some() {
-        eprintln!("stand {stand:?} start_z {start_z} limit {limit:?}");
-    }
     let seated_hips = match seat {
         Some(seat) => {
             // At a desk people sit toward the front of the seat; elsewhere well back on it.
@@ -347,6 +350,7 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
         fps: 30.0,
         root,
         hands: [Vec::new(), Vec::new()],
+        feet: [Vec::new(), Vec::new()],
         lean: Vec::new(),
         gaze: Vec::new(),
         seat_label: seat.map(|s| s.label),
@@ -355,6 +359,7 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
     let base_lean = if posture == Posture::Sit { 0.08 } else { 0.0 };
     let ctx = Reach {
         skel: &skel,
+        scene,
         hips: seated_hips.unwrap_or(Vec3::new(stand.x, 0.93 * s, stand.y)),
         pelvis_pitch: if posture == Posture::Sit { -0.08 } else { 0.0 },
         base_lean,
@@ -378,6 +383,58 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
                 blend: 0.6,
                 motion: HandMotion::Fixed(at),
                 touches: None,
+            });
+        }
+    }
+
+    // Seated feet: on the floor below the knees if the legs reach it, else on the chair's
+    // footrest, else dangling.
+    if let (Some(hips), Some(seat)) = (seated_hips, seat) {
+        let leg = 0.97
+            * (skel.offsets[Joint::LeftLeg.index()].length()
+                + skel.offsets[Joint::LeftFoot.index()].length());
+        for (side, goals) in plan.feet.iter_mut().enumerate() {
+            let sign = if side == 0 { 1.0 } else { -1.0 };
+            let hip = hips + Vec3::new(sign * 0.09 * s, -0.05 * s, 0.0);
+            let reaches = |a: Vec3| a.distance(hip) <= leg;
+            // The first floor spot below and ahead of the knee where the foot and toe spheres
+            // are clear of the furniture (a sofa's base reaches forward below the cushions).
+            let foot_r = sensor_radius(Joint::LeftFoot, h) - 0.008;
+            let toe_r = sensor_radius(Joint::LeftToeBase, h) - 0.008;
+            let toe = Vec3::new(0.0, -0.06, 0.13) * s;
+            let floor = (0..16)
+                .map(|k| {
+                    Vec3::new(
+                        hip.x + sign * 0.01,
+                        0.08 * s,
+                        hips.z + (0.32 + 0.02 * k as f32) * s,
+                    )
+                })
+                .find(|&a| {
+                    scene.closest_furniture_point(a, foot_r).is_none()
+                        && scene.closest_furniture_point(a + toe, toe_r).is_none()
+                })
+                .unwrap_or(Vec3::new(hip.x, 0.08 * s, hips.z + 0.36 * s));
+            let rest = scene
+                .cast_ray(
+                    Vec3::new(hip.x, hips.y - 0.25 * s, hips.z + 0.22 * s),
+                    Vec3::NEG_Y,
+                )
+                .filter(|h| h.label == seat.label && h.point.y > 0.15)
+                .map(|h| h.point + Vec3::Y * (0.085 * s));
+            let (at, touches) = if reaches(floor) {
+                (floor, Some(Label::Ground))
+            } else if let Some(r) = rest.filter(|r| reaches(*r)) {
+                (r, Some(seat.label))
+            } else {
+                (hip + Vec3::new(0.0, -0.9 * leg, 0.35 * leg), None)
+            };
+            goals.push(HandGoal {
+                t0: t_down + 0.4,
+                t1: t_leave - 0.4,
+                blend: 0.5,
+                motion: HandMotion::Fixed(at),
+                touches,
             });
         }
     }
@@ -541,12 +598,22 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
                 }
             }
         }
+        const HAND_BLEND: f32 = 0.55;
         for (side, g) in goals.into_iter().enumerate() {
             if let Some((motion, label)) = g {
+                // Hand over from the previous surface goal without dipping toward the idle arm:
+                // the previous goal stays fully on until this one has blended in (the later goal
+                // is layered over the earlier).
+                if let Some(prev) = plan.hands[side].last_mut()
+                    && prev.touches.is_some()
+                    && prev.t1 >= g0
+                {
+                    prev.t1 = prev.t1.max(g0 + HAND_BLEND + prev.blend);
+                }
                 plan.hands[side].push(HandGoal {
                     t0: g0,
                     t1: g1,
-                    blend: 0.55,
+                    blend: HAND_BLEND,
                     motion,
                     touches: Some(label),
                 });
@@ -678,9 +745,13 @@ fn clear_to_stand(scene: &Scene, skel: &Skeleton, at: Vec2, yaws: &[f32], stride
 /// Largest forward lean the reach search tries, radians.
 const MAX_REACH_LEAN: f32 = 0.85;
 
+/// Deepest overlap a reach pose may have with furniture (the resting hand's own is 1.2 cm).
+const REACH_PENETRATION: f32 = 0.015;
+
 /// The body at the furniture, for reach queries.
 struct Reach<'a> {
     skel: &'a Skeleton,
+    scene: &'a Scene,
     hips: Vec3,
     pelvis_pitch: f32,
     base_lean: f32,
@@ -688,6 +759,19 @@ struct Reach<'a> {
 }
 
 impl Reach<'_> {
+    /// Deepest contact-sphere overlap of a pose with furniture.
+    fn penetration(&self, g: &GlobalPose) -> f32 {
+        CONTACT_SENSORS
+            .iter()
+            .filter_map(|c| {
+                let r = c.radius(self.skel.height);
+                self.scene
+                    .closest_furniture_point(g.position(c.joint), r)
+                    .map(|p| r - p.distance)
+            })
+            .fold(0.0, f32::max)
+    }
+
     fn pose(&self, lean: f32, hands: [HandTarget; 2]) -> GlobalPose {
         self.pose_at(lean, 0.0, hands)
     }
@@ -741,30 +825,6 @@ impl Reach<'_> {
         let mut lean = self.base_lean;
         while lean <= MAX_REACH_LEAN {
             let g = self.pose_at(lean, drop, hands);
-            if std::env::var_os("IR_DEBUG_REACH").is_some() {
-                let errs: Vec<String> = targets
-                    .iter()
-                    .map(|&(side, p)| {
-                        let j = if side == 0 {
-                            Joint::LeftHand
-                        } else {
-                            Joint::RightHand
-                        };
-                        let sh = if side == 0 {
-                            Joint::LeftArm
-                        } else {
-                            Joint::RightArm
-                        };
-                        format!(
-                            "side {side} target {p:.2} hand {:.2} shoulder {:.2} err {:.3}",
-                            g.position(j),
-                            g.position(sh),
-                            g.position(j).distance(p)
-                        )
-                    })
-                    .collect();
-                eprintln!("lean {lean:.3} drop {drop}: {errs:?}");
-            }
             let ok = targets.iter().all(|&(side, p)| {
                 let j = if side == 0 {
                     Joint::LeftHand
@@ -773,7 +833,8 @@ impl Reach<'_> {
                 };
                 g.position(j).distance(p) < 0.008
             });
-            if ok {
+            // Reaching must not push an elbow or the trunk into the furniture.
+            if ok && self.penetration(&g) <= REACH_PENETRATION {
                 return Some(lean);
             }
             lean += 0.025;

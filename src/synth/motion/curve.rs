@@ -43,6 +43,17 @@ pub fn arc(a: Vec3, b: Vec3, w: f32) -> Vec3 {
     a * (v * v) + c * (2.0 * v * w) + b * (w * w)
 }
 
+/// A foot's step from `a` to `b` at blend `w`: up first, across while lifted at least
+/// `min_lift`, then down — the toe never drags along the floor.
+pub fn step(a: Vec3, b: Vec3, w: f32, min_lift: f32) -> Vec3 {
+    let w = w.clamp(0.0, 1.0);
+    let lift = (0.3 * a.distance(b)).max(min_lift);
+    let across = smoothstep((w - 0.2) / 0.6);
+    let mut p = a.lerp(b, across);
+    p.y = a.y + (b.y - a.y) * across + lift * (std::f32::consts::PI * w).sin();
+    p
+}
+
 /// A cubic Bézier in the ground plane, sampled by arc length.
 #[derive(Clone, Debug)]
 pub struct GroundPath {

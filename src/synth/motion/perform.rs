@@ -63,6 +63,14 @@ pub fn perform(plan: &Plan) -> Clip {
                 intended[effector.index()] = touches;
             }
         }
+        // Seated foot goals (floor spot, footrest, dangling) layer over the planted feet.
+        let mut feet = g.feet;
+        for (side, foot) in feet.iter_mut().enumerate() {
+            let (p, w, _) = plan.foot_at(side, t);
+            if w > 0.0 {
+                foot.ankle = super::curve::step(foot.ankle, p, w, 0.07 * plan.height / 1.8);
+            }
+        }
         let mut hips = root.hips;
         hips.y += g.bob - hips_drop * (1.0 - root.seated);
         let targets = BodyTargets {
@@ -71,7 +79,7 @@ pub fn perform(plan: &Plan) -> Clip {
             pelvis_pitch: root.pelvis_pitch,
             lean: root.lean + extra_lean,
             twist: 0.0,
-            feet: g.feet,
+            feet,
             hands,
             arm_swing: g.arm_swing,
             look_at: plan.gaze_at(t),
@@ -87,10 +95,15 @@ pub fn perform(plan: &Plan) -> Clip {
             intended[Effector::Spine.index()] = Some(label);
         }
         for (side, effector) in [(0, Effector::LeftFoot), (1, Effector::RightFoot)] {
-            let low = g.feet[side].ankle.y < 0.1 * plan.height / 1.8;
-            if g.planted[side] || low {
-                intended[effector.index()] = Some(Label::Ground);
-            }
+            let (_, w, touches) = plan.foot_at(side, t);
+            let low = feet[side].ankle.y < 0.1 * plan.height / 1.8;
+            intended[effector.index()] = if w > 0.9 {
+                touches
+            } else if g.planted[side] && w < 0.1 || low {
+                Some(Label::Ground)
+            } else {
+                None
+            };
         }
         clip.intended.push(intended);
         clip.segments.push(root.segment);

@@ -136,6 +136,9 @@ pub struct Plan {
     pub root: Vec<RootSegment>,
     /// `[left, right]` hand goals, each list non-overlapping.
     pub hands: [Vec<HandGoal>; 2],
+    /// `[left, right]` ankle goals while seated (floor spot, footrest, or dangling), layered
+    /// over the gait's planted feet like hand goals.
+    pub feet: [Vec<HandGoal>; 2],
     pub lean: Vec<LeanGoal>,
     pub gaze: Vec<GazeGoal>,
     /// Label of the seat used by Sit segments (chair, bed).
@@ -250,37 +253,12 @@ impl Plan {
     /// layered in list order: a later goal blends over the earlier ones (a background "hands on
     /// the lap" goal under the activities of a seated span).
     pub fn hand_at(&self, side: usize, t: f32) -> (Vec3, f32, Option<Label>) {
-        let mut pos = Vec3::ZERO;
-        let mut weight = 0.0f32;
-        let mut touches = None;
-        for g in &self.hands[side] {
-            if t < g.t0 || t > g.t1 {
-                continue;
-            }
-            let w = window(t, g.t0, g.t1, g.blend);
-            let local = t - g.t0;
-            let p = match &g.motion {
-                HandMotion::Fixed(p) => *p,
-                HandMotion::Strokes { center, u, v, freq } => {
-                    let a = std::f32::consts::TAU * freq * local;
-                    *center + *u * a.sin() + *v * (0.85 * a).sin()
-                }
-                HandMotion::Points { points, dwell } => points_at(points, *dwell, local),
-            };
-            pos = if weight > 0.0 {
-                super::curve::arc(pos, p, w)
-            } else {
-                p
-            };
-            weight = weight + (1.0 - weight) * w;
-            if w > 0.9 {
-                touches = g.touches;
-            } else if w > 0.1 {
-                // Mid-blend: neither the old nor the new surface is meant to be touched.
-                touches = None;
-            }
-        }
-        (pos, weight, touches)
+        goal_at(&self.hands[side], t)
+    }
+
+    /// Ankle goal of one foot at t, layered like `hand_at`.
+    pub fn foot_at(&self, side: usize, t: f32) -> (Vec3, f32, Option<Label>) {
+        goal_at(&self.feet[side], t)
     }
 
     /// Extra lean and hips drop at t, and the label the back touches if a lean goal is held.
@@ -317,6 +295,41 @@ impl Plan {
     }
 }
 
+/// Layered goals at t: a later goal blends over the earlier ones.
+fn goal_at(goals: &[HandGoal], t: f32) -> (Vec3, f32, Option<Label>) {
+    let mut pos = Vec3::ZERO;
+    let mut weight = 0.0f32;
+    let mut touches = None;
+    for g in goals {
+        if t < g.t0 || t > g.t1 {
+            continue;
+        }
+        let w = window(t, g.t0, g.t1, g.blend);
+        let local = t - g.t0;
+        let p = match &g.motion {
+            HandMotion::Fixed(p) => *p,
+            HandMotion::Strokes { center, u, v, freq } => {
+                let a = std::f32::consts::TAU * freq * local;
+                *center + *u * a.sin() + *v * (0.85 * a).sin()
+            }
+            HandMotion::Points { points, dwell } => points_at(points, *dwell, local),
+        };
+        pos = if weight > 0.0 {
+            super::curve::arc(pos, p, w)
+        } else {
+            p
+        };
+        weight = weight + (1.0 - weight) * w;
+        if w > 0.9 {
+            touches = g.touches;
+        } else if w > 0.1 {
+            // Mid-blend: neither the old nor the new surface is meant to be touched.
+            touches = None;
+        }
+    }
+    (pos, weight, touches)
+}
+
 /// Arc length and speed after `tau` seconds of a walk of `len` metres lasting `dur` seconds with
 /// smoothstep speed ramps of `ramp` seconds at both ends (trapezoid-like profile).
 fn walk_arc(tau: f32, dur: f32, ramp: f32, len: f32) -> (f32, f32) {
@@ -345,8 +358,13 @@ fn sit_blend(
     yaw: f32,
     name: &'static str,
 ) -> RootState {
-    let horiz = smoothstep(u);
-    let down = smoothstep((u - 0.15) / 0.85);
+    // Onto a seat at or above standing hip height the pelvis rises first, then moves back;
+    // onto a lower seat it moves back first, then drops (so it never cuts the seat's edge).
+    let (horiz, down) = if seat.y > stand_y - 0.1 {
+        (smoothstep((u - 0.3) / 0.7), smoothstep(u / 0.6))
+    } else {
+        (smoothstep(u), smoothstep((u - 0.15) / 0.85))
+    };
     let xz = stand.lerp(Vec2::new(seat.x, seat.z), horiz);
     let bend = (std::f32::consts::PI * u).sin();
     RootState {

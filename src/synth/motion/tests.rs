@@ -110,6 +110,7 @@ pub(crate) fn sit_plan(height: f32, seat_h: f32) -> Plan {
         fps: 30.0,
         root,
         hands,
+        feet: [vec![], vec![]],
         lean: vec![],
         gaze: vec![],
         seat_label: Some(Label::Chair),
