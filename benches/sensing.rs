@@ -1,5 +1,5 @@
 //! Per-frame sensing costs on the chair+desk fixture (`scene::fixtures`), one core:
-//! 540 InterFaceRays from each bench root, contact labels and IIW for a seated pose, the two
+//! 540 InterFaceRays from each bench root (and its vertical and horizontal rays apart), contact labels and IIW for a seated pose, the two
 //! baseline sensors, and BVH builds of 30k and 300k triangles.
 //!
 //! `cargo bench --bench sensing -- --warm-up-time 1 --measurement-time 3`
@@ -10,7 +10,9 @@ use interfacerays::scene::{Mesh, Scene, SceneLimits, fixtures};
 use interfacerays::sensing::contact::ContactLabels;
 use interfacerays::sensing::cylinder::Cylinder;
 use interfacerays::sensing::iiw::Iiw;
-use interfacerays::sensing::rays::{InterFaceRays, RAY_COUNT};
+use interfacerays::sensing::rays::{
+    HORIZONTAL_RAYS, InterFaceRays, LOCAL_RAYS, RAY_COUNT, VERTICAL_RAYS,
+};
 use interfacerays::sensing::root::Root;
 use interfacerays::sensing::voxel::Voxel;
 use interfacerays::skeleton::{GlobalPose, Joint, Skeleton};
@@ -66,6 +68,35 @@ fn rays(c: &mut Criterion) {
                     })
                 },
             );
+        }
+    }
+    g.finish();
+}
+
+/// The vertical (140, column grid) and horizontal (400, BVH) rays of one frame separately, as
+/// world-space rays built the way `InterFaceRays::cast` builds them.
+fn rays_by_kind(c: &mut Criterion) {
+    let scene = scene(30_000);
+    let mut g = c.benchmark_group("rays_by_kind30k");
+    for (i, root) in roots().iter().enumerate() {
+        let rot = root.rotation();
+        let world: Vec<(Vec3, Vec3)> = LOCAL_RAYS
+            .iter()
+            .map(|r| (root.position + rot * r.origin, rot * r.dir))
+            .collect();
+        let (vertical, horizontal) = world.split_at(VERTICAL_RAYS);
+        for (kind, rays, n) in [
+            ("vertical", vertical, VERTICAL_RAYS),
+            ("horizontal", horizontal, HORIZONTAL_RAYS),
+        ] {
+            g.throughput(Throughput::Elements(n as u64));
+            g.bench_function(BenchmarkId::new(kind, format!("root{i}")), |b| {
+                b.iter(|| {
+                    for &(o, d) in rays {
+                        black_box(scene.cast_ray(black_box(o), d));
+                    }
+                })
+            });
         }
     }
     g.finish();
@@ -128,5 +159,5 @@ fn bvh_build(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, rays, sensors, bvh_build);
+criterion_group!(benches, rays, rays_by_kind, sensors, bvh_build);
 criterion_main!(benches);

@@ -1,7 +1,9 @@
 //! Furniture scenes: labelled triangle meshes plus the implicit ground plane y = 0, one BVH,
 //! and the geometric queries the sensors are built from (`cast_ray`, `closest_point`,
-//! `sphere_contact`). Pure and synchronous.
+//! `sphere_contact`). Pure and synchronous. Rays cast straight down (the vertical InterFaceRays)
+//! use a column grid instead of the BVH (`column_grid`), with the same triangle test and result.
 
+mod column_grid;
 mod error;
 pub mod export;
 pub mod fixtures;
@@ -16,6 +18,7 @@ pub use hash::SceneId;
 pub use label::{LABEL_COUNT, Label, UnknownLabel};
 pub use mesh::Mesh;
 
+use column_grid::ColumnGrid;
 use glam::{Vec3, Vec3A};
 use obvhs::{
     BvhBuildParams,
@@ -80,6 +83,8 @@ pub struct Scene {
     tris: Vec<Triangle>,
     labels: Vec<Label>,
     bvh: Bvh2,
+    /// The same triangles by XZ column, for rays cast straight down.
+    columns: ColumnGrid,
     id: SceneId,
     stats: SceneStats,
     bounds: Option<(Vec3, Vec3)>,
@@ -173,6 +178,7 @@ impl Scene {
             bvh.primitive_indices = (0..order.len() as u32).collect();
             (bvh, tris2, labels2)
         };
+        let columns = ColumnGrid::build(&tris, &bvh);
         let stats = SceneStats {
             meshes: meshes.len(),
             triangles: tris.len(),
@@ -184,6 +190,7 @@ impl Scene {
             tris,
             labels,
             bvh,
+            columns,
             id,
             stats,
             bounds,
@@ -223,28 +230,59 @@ impl Scene {
     }
 
     /// Closest hit of the unbounded ray `origin + t·dir` (t > 0; `dir` unit length) against the
-    /// furniture and the ground plane.
+    /// furniture and the ground plane. A ray straight down (`dir` = (0, y < 0, 0) exactly; the
+    /// vertical InterFaceRays after a yaw rotation, whose y is −1 to within an ulp) is answered
+    /// from the column grid, any other from the BVH; both give the same hit.
     #[inline]
     pub fn cast_ray(&self, origin: Vec3, dir: Vec3) -> Option<RayHit> {
-        let mut best_t = f32::INFINITY;
-        let mut best_label = Label::Null;
-        if dir.y < 0.0 && origin.y >= 0.0 {
-            best_t = -origin.y / dir.y;
-            best_label = Label::Ground;
+        if dir.x == 0.0 && dir.z == 0.0 && dir.y < 0.0 {
+            self.cast_ray_down(origin, dir)
+        } else {
+            self.cast_ray_bvh(origin, dir)
         }
-        if !self.tris.is_empty() {
-            let mut ray = Ray::new(origin.into(), dir.into(), 0.0, best_t);
-            // obvhs clamps 1/d to ±1/ε for |d| ≤ ε, which treats an axis-parallel ray as slightly
-            // tilted: a vertical ray from y = 100 m is culled by every box whose side it passes
-            // within ~10 µm of, and one exactly on the side shared by two leaves is culled by
-            // both. With ±f32::MAX (never NaN: 0·MAX = 0) a ray on a shared side enters exactly
-            // the box it moves into.
-            ray.inv_direction = Vec3A::from(dir).recip();
-            ray.inv_direction = Vec3A::select(
-                ray.inv_direction.is_finite_mask(),
-                ray.inv_direction,
-                Vec3A::splat(f32::MAX).copysign(Vec3A::from(dir)),
-            );
+    }
+
+    /// The ground's distance along the ray, if the ray meets it from above or on it.
+    #[inline(always)]
+    fn ground_t(origin: Vec3, dir: Vec3) -> (f32, Label) {
+        if dir.y < 0.0 && origin.y >= 0.0 {
+            (-origin.y / dir.y, Label::Ground)
+        } else {
+            (f32::INFINITY, Label::Null)
+        }
+    }
+
+    /// `cast_ray` for `dir` = (±0, y < 0, ±0), through the column grid.
+    #[inline]
+    fn cast_ray_down(&self, origin: Vec3, dir: Vec3) -> Option<RayHit> {
+        let (mut best_t, mut best_label) = Scene::ground_t(origin, dir);
+        if let Some((t, i)) =
+            self.columns
+                .drop_ray(&self.tris, &self.bvh.nodes, origin, dir, best_t)
+        {
+            best_t = t;
+            best_label = self.labels[i as usize];
+        }
+        best_t.is_finite().then(|| RayHit {
+            t: best_t,
+            point: origin + dir * best_t,
+            label: best_label,
+        })
+    }
+
+    /// `cast_ray` through the BVH, for any direction.
+    #[inline]
+    fn cast_ray_bvh(&self, origin: Vec3, dir: Vec3) -> Option<RayHit> {
+        let (mut best_t, mut best_label) = Scene::ground_t(origin, dir);
+        let ray = bvh_ray(origin, dir, best_t);
+        // The traversal's own first test, made before its setup (stack, shear): most rays
+        // above the furniture end here.
+        if self
+            .bvh
+            .nodes
+            .first()
+            .is_some_and(|root| root.aabb().intersect_ray(&ray) < best_t)
+        {
             let mut hit = BvhHit::none();
             let shear = RayShear::new(ray.origin, ray.direction);
             if self.bvh.ray_traverse(ray, &mut hit, |ray, id| {
@@ -321,6 +359,24 @@ impl Scene {
     pub fn sphere_contact(&self, center: Vec3, radius: f32) -> Option<SurfacePoint> {
         self.closest_point(center, radius)
     }
+}
+
+/// The obvhs ray for `cast_ray`'s BVH path, with t in (0, `tmax`).
+#[inline(always)]
+fn bvh_ray(origin: Vec3, dir: Vec3, tmax: f32) -> Ray {
+    let mut ray = Ray::new(origin.into(), dir.into(), 0.0, tmax);
+    // obvhs clamps 1/d to ±1/ε for |d| ≤ ε, which treats an axis-parallel ray as slightly
+    // tilted: a vertical ray from y = 100 m is culled by every box whose side it passes
+    // within ~10 µm of, and one exactly on the side shared by two leaves is culled by
+    // both. With ±f32::MAX (never NaN: 0·MAX = 0) a ray on a shared side enters exactly
+    // the box it moves into.
+    ray.inv_direction = Vec3A::from(dir).recip();
+    ray.inv_direction = Vec3A::select(
+        ray.inv_direction.is_finite_mask(),
+        ray.inv_direction,
+        Vec3A::splat(f32::MAX).copysign(Vec3A::from(dir)),
+    );
+    ray
 }
 
 /// A ray prepared for the watertight ray–triangle test of Woop, Benthin and Wald (JCGT 2013):
