@@ -1,6 +1,7 @@
-//! A uniform grid over the scene's XZ extent for rays cast straight down (direction (0, −1, 0)),
-//! such as the 140 vertical InterFaceRays: the ray's column is one cell, whose triangles are
-//! tested highest first until the best hit lies above everything left.
+//! A uniform grid over the scene's XZ extent for rays cast straight down (direction (±0, y, ±0)
+//! with y < 0; a yaw rotation of (0, −1, 0) gives y = −1 or −0.99999994), such as the 140
+//! vertical InterFaceRays: the ray's column is one cell, whose triangles are tested highest
+//! first until the best hit lies above everything left.
 //!
 //! Exactness: a cell lists every triangle whose XZ bounding box, widened by `margin` (a few ulps
 //! of the scene's coordinates), overlaps it, so every triangle the watertight test could accept
@@ -21,11 +22,14 @@
 //! it too. (The fixture's root0 vertical ray 6, at z = 1.2 exactly on the desk's back edge,
 //! reports the ground on both paths, as Embree does.)
 //!
-//! Memory: 4 bytes per cell plus 8 bytes per (cell, triangle) reference. The resolution aims at
-//! `TRIS_PER_CELL` references per cell and is coarsened until the references number at most
-//! `MAX_REFS_PER_TRI` per listed triangle, so the grid stays within
-//! 4 · (tris / TRIS_PER_CELL + 1) + 8 · MAX_REFS_PER_TRI · tris bytes (plus one row and column
-//! of cells per axis from rounding up).
+//! Memory: 4 bytes per cell, 8 bytes per (cell, triangle) reference and 4 bytes per scene
+//! triangle (its BVH leaf). The resolution aims at `TRIS_PER_CELL` listed triangles per cell
+//! (cells about one tessellation quad wide: ~6.7 references per triangle on the fixture) and is
+//! coarsened until there are at most `MAX_REFS_PER_TRI` references per listed triangle, so the
+//! grid stays within 4 · (tris / TRIS_PER_CELL + nx + nz + 1) + 8 · MAX_REFS_PER_TRI · tris +
+//! 4 · tris bytes: ≤ 72 bytes per triangle (the triangles themselves take 48). Measured on
+//! `chair_desk(30_000)`: 17 423 cells, 116 252 references for the 17 284 non-vertical of 29 948
+//! triangles, 1.12 MB; built in about 3 ms.
 
 use super::{RayShear, bvh_ray};
 use glam::{Vec3, Vec3A};
@@ -34,7 +38,8 @@ use obvhs::{
     triangle::Triangle,
 };
 
-/// Target number of (cell, triangle) references per cell when choosing the resolution.
+/// Target number of listed triangles per cell when choosing the resolution (measured on the
+/// fixture: 0.5 and 1 equally fast, 2 and 4 slower).
 const TRIS_PER_CELL: f32 = 1.0;
 /// Upper bound on references per listed triangle; the grid is coarsened until it holds.
 const MAX_REFS_PER_TRI: usize = 8;
