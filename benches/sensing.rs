@@ -1,6 +1,7 @@
 //! Per-frame sensing costs on the chair+desk fixture (`scene::fixtures`), one core:
-//! 540 InterFaceRays from each bench root (and its vertical and horizontal rays apart), contact labels and IIW for a seated pose, the two
-//! baseline sensors, and BVH builds of 30k and 300k triangles.
+//! 540 InterFaceRays from each bench root (and its vertical and horizontal rays apart), contact
+//! labels and IIW for a seated pose, the two baseline sensors, and BVH builds of 30k and 300k triangles (alone and with the column grid
+//! that the first straight-down ray builds).
 //!
 //! `cargo bench --bench sensing -- --warm-up-time 1 --measurement-time 3`
 
@@ -152,6 +153,18 @@ fn bvh_build(c: &mut Criterion) {
             b.iter_batched(
                 || meshes.clone(),
                 |m| Scene::build("fixture", m, &SceneLimits::default()).expect("builds"),
+                BatchSize::LargeInput,
+            )
+        });
+        // The first straight-down ray also builds the column grid.
+        g.bench_function(format!("{label}+grid"), |b| {
+            b.iter_batched(
+                || meshes.clone(),
+                |m| {
+                    let s = Scene::build("fixture", m, &SceneLimits::default()).expect("builds");
+                    black_box(s.cast_ray(Vec3::new(0.0, 100.0, 0.2), Vec3::NEG_Y));
+                    s
+                },
                 BatchSize::LargeInput,
             )
         });

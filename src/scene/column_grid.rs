@@ -29,7 +29,7 @@
 //! grid stays within 4 · (tris / TRIS_PER_CELL + nx + nz + 1) + 8 · MAX_REFS_PER_TRI · tris +
 //! 4 · tris bytes: ≤ 72 bytes per triangle (the triangles themselves take 48). Measured on
 //! `chair_desk(30_000)`: 17 423 cells, 116 252 references for the 17 284 non-vertical of 29 948
-//! triangles, 1.12 MB; built in about 3 ms.
+//! triangles, 1.12 MB; built in about 3 ms (33 ms for 300k) by the first straight-down ray.
 
 use super::{RayShear, bvh_ray};
 use glam::{Vec3, Vec3A};
@@ -361,7 +361,7 @@ mod tests {
         let ground = Scene::ground_t(origin, dir).0;
         let bvh_t = bvh.map_or(f32::INFINITY, |h| h.t);
         let (_, i) = scene
-            .columns
+            .columns()
             .drop_ray(&scene.tris, &scene.bvh.nodes, origin, dir, ground)
             .expect("grid hit a triangle");
         if bvh_t > grid_t && bvh_culls(scene, i, origin, dir, bvh_t.min(ground)) {
@@ -403,7 +403,7 @@ mod tests {
     /// x (or z) values where rays are most likely to go wrong: every vertex coordinate, every
     /// cell border, and their f32 neighbours.
     fn awkward(scene: &Scene, axis: usize) -> Vec<f32> {
-        let g = &scene.columns;
+        let g = scene.columns();
         let mut v: Vec<f32> = scene
             .tris
             .iter()
@@ -496,7 +496,7 @@ mod tests {
     fn fixture_grid_footprint_is_bounded() {
         let scene =
             Scene::build("f", fixtures::chair_desk(30_000), &SceneLimits::default()).unwrap();
-        let (cells, refs, bytes) = scene.columns.footprint();
+        let (cells, refs, bytes) = scene.columns().footprint();
         let listed = scene
             .tris
             .iter()
@@ -544,7 +544,7 @@ mod tests {
         ];
         m.triangles = vec![[0, 1, 2], [0, 2, 3]];
         let s = Scene::build("w", vec![m], &SceneLimits::default()).unwrap();
-        assert_eq!(s.columns.footprint().1, 0);
+        assert_eq!(s.columns().footprint().1, 0);
         for x in [0.0f32, 0.5, 1.0] {
             let o = vec3(x, 100.0, 0.0);
             assert_eq!(s.cast_ray(o, Vec3::NEG_Y).unwrap().label, Label::Ground);

@@ -27,6 +27,7 @@ use obvhs::{
     ray::{Ray, RayHit as BvhHit},
     triangle::Triangle,
 };
+use std::sync::OnceLock;
 use std::time::Duration;
 
 /// Size limits applied to every scene, wherever it comes from.
@@ -83,8 +84,9 @@ pub struct Scene {
     tris: Vec<Triangle>,
     labels: Vec<Label>,
     bvh: Bvh2,
-    /// The same triangles by XZ column, for rays cast straight down.
-    columns: ColumnGrid,
+    /// The same triangles by XZ column, for rays cast straight down; built on the first such
+    /// ray (about 3 ms for 30k triangles), so `build` costs what the BVH costs.
+    columns: OnceLock<ColumnGrid>,
     id: SceneId,
     stats: SceneStats,
     bounds: Option<(Vec3, Vec3)>,
@@ -178,7 +180,6 @@ impl Scene {
             bvh.primitive_indices = (0..order.len() as u32).collect();
             (bvh, tris2, labels2)
         };
-        let columns = ColumnGrid::build(&tris, &bvh);
         let stats = SceneStats {
             meshes: meshes.len(),
             triangles: tris.len(),
@@ -190,7 +191,7 @@ impl Scene {
             tris,
             labels,
             bvh,
-            columns,
+            columns: OnceLock::new(),
             id,
             stats,
             bounds,
@@ -257,7 +258,7 @@ impl Scene {
     fn cast_ray_down(&self, origin: Vec3, dir: Vec3) -> Option<RayHit> {
         let (mut best_t, mut best_label) = Scene::ground_t(origin, dir);
         if let Some((t, i)) =
-            self.columns
+            self.columns()
                 .drop_ray(&self.tris, &self.bvh.nodes, origin, dir, best_t)
         {
             best_t = t;
@@ -268,6 +269,13 @@ impl Scene {
             point: origin + dir * best_t,
             label: best_label,
         })
+    }
+
+    /// The column grid, built on first use.
+    #[inline]
+    fn columns(&self) -> &ColumnGrid {
+        self.columns
+            .get_or_init(|| ColumnGrid::build(&self.tris, &self.bvh))
     }
 
     /// `cast_ray` through the BVH, for any direction.
