@@ -1,6 +1,7 @@
 //! Per-frame sensing costs on the chair+desk fixture (`scene::fixtures`), one core:
-//! 540 InterFaceRays from each bench root, contact labels and IIW for a seated pose, the two
-//! baseline sensors, and BVH builds of 30k and 300k triangles.
+//! 540 InterFaceRays from each bench root (and its vertical and horizontal rays apart), contact
+//! labels and IIW for a seated pose, the two baseline sensors, and BVH builds of 30k and 300k triangles (alone and with the column grid
+//! that the first straight-down ray builds).
 //!
 //! `cargo bench --bench sensing -- --warm-up-time 1 --measurement-time 3`
 
@@ -10,7 +11,9 @@ use interfacerays::scene::{Mesh, Scene, SceneLimits, fixtures};
 use interfacerays::sensing::contact::ContactLabels;
 use interfacerays::sensing::cylinder::Cylinder;
 use interfacerays::sensing::iiw::Iiw;
-use interfacerays::sensing::rays::{InterFaceRays, RAY_COUNT};
+use interfacerays::sensing::rays::{
+    HORIZONTAL_RAYS, InterFaceRays, LOCAL_RAYS, RAY_COUNT, VERTICAL_RAYS,
+};
 use interfacerays::sensing::root::Root;
 use interfacerays::sensing::voxel::Voxel;
 use interfacerays::skeleton::{GlobalPose, Joint, Skeleton};
@@ -71,6 +74,35 @@ fn rays(c: &mut Criterion) {
     g.finish();
 }
 
+/// The vertical (140, column grid) and horizontal (400, BVH) rays of one frame separately, as
+/// world-space rays built the way `InterFaceRays::cast` builds them.
+fn rays_by_kind(c: &mut Criterion) {
+    let scene = scene(30_000);
+    let mut g = c.benchmark_group("rays_by_kind30k");
+    for (i, root) in roots().iter().enumerate() {
+        let rot = root.rotation();
+        let world: Vec<(Vec3, Vec3)> = LOCAL_RAYS
+            .iter()
+            .map(|r| (root.position + rot * r.origin, rot * r.dir))
+            .collect();
+        let (vertical, horizontal) = world.split_at(VERTICAL_RAYS);
+        for (kind, rays, n) in [
+            ("vertical", vertical, VERTICAL_RAYS),
+            ("horizontal", horizontal, HORIZONTAL_RAYS),
+        ] {
+            g.throughput(Throughput::Elements(n as u64));
+            g.bench_function(BenchmarkId::new(kind, format!("root{i}")), |b| {
+                b.iter(|| {
+                    for &(o, d) in rays {
+                        black_box(scene.cast_ray(black_box(o), d));
+                    }
+                })
+            });
+        }
+    }
+    g.finish();
+}
+
 fn sensors(c: &mut Criterion) {
     let scene = scene(30_000);
     let s = Skeleton::default();
@@ -124,9 +156,21 @@ fn bvh_build(c: &mut Criterion) {
                 BatchSize::LargeInput,
             )
         });
+        // The first straight-down ray also builds the column grid.
+        g.bench_function(format!("{label}+grid"), |b| {
+            b.iter_batched(
+                || meshes.clone(),
+                |m| {
+                    let s = Scene::build("fixture", m, &SceneLimits::default()).expect("builds");
+                    black_box(s.cast_ray(Vec3::new(0.0, 100.0, 0.2), Vec3::NEG_Y));
+                    s
+                },
+                BatchSize::LargeInput,
+            )
+        });
     }
     g.finish();
 }
 
-criterion_group!(benches, rays, sensors, bvh_build);
+criterion_group!(benches, rays, rays_by_kind, sensors, bvh_build);
 criterion_main!(benches);
