@@ -220,9 +220,16 @@ fn attempt(
 fn make_single(seed: u64, split: Split, index: usize) -> Result<Made, DatasetError> {
     let stream = if split == Split::Train { 1 } else { 2 };
     let mut rejections = Vec::new();
+    // The layout kind is fixed per clip (not per attempt), so hard kinds keep their share of
+    // the mix instead of being replaced by easy ones on retry.
+    let kind = sample_kind(&mut ChaCha8Rng::seed_from_u64(clip_seed(
+        seed,
+        stream,
+        index as u64,
+        u64::MAX,
+    )));
     for a in 0..MAX_ATTEMPTS {
         let mut rng = ChaCha8Rng::seed_from_u64(clip_seed(seed, stream, index as u64, a as u64));
-        let kind = sample_kind(&mut rng);
         let layout = Layout::sample(kind, split, &mut rng);
         let script = sample_script(kind, split, &mut rng);
         match attempt(&script, &layout) {

@@ -185,3 +185,45 @@ fn explore_seat() {
     let p = glam::Vec3::new(0.0, 0.768, -0.02);
     println!("closest {:?}", scene.closest_furniture_point(p, 0.3));
 }
+
+#[test]
+#[ignore]
+fn explore_sliding() {
+    let kind_name = std::env::var("EXPLORE_KIND").unwrap_or("chair".into());
+    let kind = LayoutKind::ALL
+        .into_iter()
+        .find(|k| k.name() == kind_name)
+        .unwrap();
+    let seed: u64 = std::env::var("EXPLORE_SEED")
+        .ok()
+        .and_then(|s| s.parse().ok())
+        .unwrap_or(0);
+    let mut rng = ChaCha8Rng::seed_from_u64(seed * 31 + kind as u64);
+    let layout = Layout::sample(kind, Split::Train, &mut rng);
+    let scene = layout.scene().unwrap();
+    let script = sample_script(kind, Split::Train, &mut rng);
+    let b = bind(&script, &layout, &scene).unwrap();
+    let clip = perform(&b.plan);
+    let th = super::check::TOE_GROUND_HEIGHT * clip.skeleton.height / 1.8;
+    let mut prev: Option<crate::skeleton::GlobalPose> = None;
+    for i in 0..clip.len() {
+        let g = clip.global(i);
+        if let Some(p) = prev {
+            for j in [
+                crate::skeleton::Joint::LeftToeBase,
+                crate::skeleton::Joint::RightToeBase,
+            ] {
+                let v = (g.position(j) - p.position(j)).with_y(0.0).length() * 30.0;
+                if g.position(j).y < th && v > 0.01 {
+                    println!(
+                        "{i} {} {j:?} y {:.3} v {:.3}",
+                        clip.segments[i],
+                        g.position(j).y,
+                        v
+                    );
+                }
+            }
+        }
+        prev = Some(g);
+    }
+}

@@ -429,9 +429,11 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
             } else {
                 (hip + Vec3::new(0.0, -0.9 * leg, 0.35 * leg), None)
             };
+            // Step there once the pelvis is nearly on the seat (earlier, the legs cannot
+            // reach a spot below the knees), and back as it starts to rise.
             goals.push(HandGoal {
-                t0: t_down + 0.4,
-                t1: t_leave - 0.4,
+                t0: t_at - 0.3,
+                t1: t_up + 0.3,
                 blend: 0.5,
                 motion: HandMotion::Fixed(at),
                 touches,
@@ -476,7 +478,7 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
                     let writing = activity == Activity::WriteOnDesk && side == write_side;
                     let x = (hand_x(side) * if writing { 0.1 } else { 0.18 } * s)
                         .clamp(-half_w + 0.08, half_w - 0.08);
-                    let z = near + if writing { 0.13 } else { 0.09 } * s;
+                    let z = near + if writing { 0.1 } else { 0.08 } * s;
                     let Some(top) = surface_point(scene, x, z, d.label) else {
                         continue;
                     };

@@ -188,7 +188,7 @@ pub const CHAIR_DESK_GAP: f32 = 0.02;
 pub const STAND_GAP: f32 = 0.38;
 /// The same for high desks, where the elbows of a character walking in sideways are at desk
 /// height.
-pub const STAND_GAP_HIGH: f32 = 0.45;
+pub const STAND_GAP_HIGH: f32 = 0.5;
 
 // ---- Beds --------------------------------------------------------------------------------
 /// Mattress top above the floor (issue: 0.40–0.60).
