@@ -67,12 +67,12 @@ pub enum DatasetError {
     },
     #[error("writing {path}: {message}")]
     Write { path: PathBuf, message: String },
-    #[error("could not make clip {index} of split {split} in {attempts} attempts (last: {last})")]
+    #[error("could not make clip {index} of split {split} in {attempts} attempts ({reasons:?})")]
     GaveUp {
         split: String,
         index: usize,
         attempts: u32,
-        last: String,
+        reasons: Vec<String>,
     },
 }
 
@@ -264,7 +264,7 @@ fn make_single(seed: u64, split: Split, index: usize) -> Result<Made, DatasetErr
         split: split_name(split).into(),
         index,
         attempts: MAX_ATTEMPTS,
-        last: rejections.pop().unwrap_or_default(),
+        reasons: rejections,
     })
 }
 
@@ -320,7 +320,7 @@ fn make_pair(seed: u64, index: usize) -> Result<[Made; 2], DatasetError> {
         split: "paired".into(),
         index,
         attempts: MAX_ATTEMPTS,
-        last: rejections.pop().unwrap_or_default(),
+        reasons: rejections,
     })
 }
 
@@ -568,9 +568,11 @@ pub fn generate(
                             target,
                         });
                     }
-                    Err(DatasetError::GaveUp { last, .. }) => {
+                    Err(DatasetError::GaveUp { reasons, .. }) => {
                         sum.dropped += 1;
-                        *sum.rejected.entry(last).or_default() += 0;
+                        for r in reasons {
+                            *sum.rejected.entry(r).or_default() += 1;
+                        }
                     }
                     Err(e) => return Err(e),
                 }
@@ -599,7 +601,12 @@ pub fn generate(
                         target: 0,
                     });
                 }
-                Err(DatasetError::GaveUp { .. }) => sum.dropped += 1,
+                Err(DatasetError::GaveUp { reasons, .. }) => {
+                    sum.dropped += 1;
+                    for r in reasons {
+                        *sum.rejected.entry(r).or_default() += 1;
+                    }
+                }
                 Err(e) => return Err(e),
             }
         }
