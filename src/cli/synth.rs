@@ -34,6 +34,9 @@ pub struct Args {
     /// Also write a contact sheet PNG (one row per layout kind) here.
     #[arg(long)]
     pub sheet: Option<PathBuf>,
+    /// Also write a PNG of paired execution (source | target per adaptation rule) here.
+    #[arg(long)]
+    pub pair_sheet: Option<PathBuf>,
 }
 
 pub fn run(a: Args) -> anyhow::Result<()> {
@@ -118,7 +121,12 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     std::fs::write(a.out.join("summary.json"), text)
         .with_context(|| format!("{}/summary.json", a.out.display()))?;
     if let Some(path) = a.sheet {
-        let png = crate::synth::preview::catalog_sheet(a.seed, 4, 240)?;
+        let png = crate::synth::preview::catalog_sheet(a.seed, 4, 170)?;
+        std::fs::write(&path, png).with_context(|| path.display().to_string())?;
+        println!("wrote {}", path.display());
+    }
+    if let Some(path) = a.pair_sheet {
+        let png = crate::synth::preview::pairs_sheet(a.seed, 170)?;
         std::fs::write(&path, png).with_context(|| path.display().to_string())?;
         println!("wrote {}", path.display());
     }

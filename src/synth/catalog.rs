@@ -24,7 +24,7 @@ pub const HEIGHT_RANGE: (f32, f32) = (1.55, 1.95);
 /// Approach sectors are cut into this many bins; train uses even bins, test odd ones.
 pub const APPROACH_BINS: usize = 12;
 
-/// Activities a layout hosts; the first is its main interaction.
+/// Activities a layout hosts; a script starts with any of them and may add others.
 pub fn menu(kind: LayoutKind) -> &'static [Activity] {
     use Activity::*;
     match kind {
@@ -70,8 +70,9 @@ pub fn sample_script(kind: LayoutKind, split: Split, rng: &mut impl Rng) -> Scri
     let speed_in = rng.random_range(0.9..1.35);
     let speed_out = rng.random_range(0.9..1.35);
     let n_steps = rng.random_range(1..=3usize.min(menu.len() + 1));
+    let first = *menu.choose(rng).expect("every menu has an activity");
     let mut steps = vec![Step {
-        activity: menu[0],
+        activity: first,
         duration: rng.random_range(2.5..5.0),
     }];
     while steps.len() < n_steps {

@@ -50,6 +50,24 @@ pub struct ClipReport {
 }
 
 impl ClipReport {
+    /// The first failed check as a short category ("penetration", "bent", …), for counts.
+    pub fn rejection(&self) -> Option<String> {
+        let f = self.failures();
+        let first = f.first()?;
+        let cat = [
+            ("penetration", "penetration"),
+            ("foot sliding", "foot_sliding"),
+            ("seat gap", "seat_gap"),
+            ("bent", "bent_joint"),
+            ("contacts agree", "contact_agreement"),
+            ("jerky", "jerky"),
+        ]
+        .into_iter()
+        .find(|(k, _)| first.contains(k))
+        .map_or("other", |(_, c)| c);
+        Some(cat.to_string())
+    }
+
     /// The bounds this clip fails, as readable reasons (empty: plausible).
     pub fn failures(&self) -> Vec<String> {
         let mut f = Vec::new();

@@ -180,24 +180,6 @@ fn clip_seed(seed: u64, stream: u64, index: u64, attempt: u64) -> u64 {
     u64::from_le_bytes(d[..8].try_into().expect("8 bytes"))
 }
 
-/// The first failed check, as a category for the rejection counts.
-fn reason(r: &ClipReport) -> Option<String> {
-    let f = r.failures();
-    let first = f.first()?;
-    let cat = [
-        "penetration",
-        "foot sliding",
-        "seat gap",
-        "bent",
-        "contacts agree",
-        "jerky",
-    ]
-    .into_iter()
-    .find(|k| first.contains(k))
-    .unwrap_or("other");
-    Some(cat.replace(' ', "_"))
-}
-
 /// Bind, perform and check one script in one layout.
 fn attempt(
     script: &Script,
@@ -211,7 +193,7 @@ fn attempt(
     })?;
     let clip = perform(&bound.plan);
     let (report, _) = check(&clip, &scene);
-    if let Some(r) = reason(&report) {
+    if let Some(r) = report.rejection() {
         return Err(r);
     }
     Ok((clip, bound, report, scene))

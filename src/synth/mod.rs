@@ -10,6 +10,3 @@ pub mod motion;
 pub mod pairs;
 pub mod preview;
 pub mod script;
-
-#[cfg(test)]
-mod explore_tests;

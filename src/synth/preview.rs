@@ -101,3 +101,62 @@ pub fn catalog_sheet(seed: u64, n: usize, size: u32) -> Result<Vec<u8>, RenderEr
     }
     sheet_png(&rows, n)
 }
+
+/// Paired execution at a glance: one row per pair rule, source and target at the same instants
+/// (two frames each: mid-activity and late).
+pub fn pairs_sheet(seed: u64, size: u32) -> Result<Vec<u8>, RenderError> {
+    use crate::synth::catalog::sample_script;
+    use crate::synth::check::check;
+    use crate::synth::furniture::Split;
+    use crate::synth::motion::perform::perform;
+    use crate::synth::pairs::PAIR_RULES;
+    use crate::synth::script::bind;
+    use rand::SeedableRng;
+    let mut rows = Vec::new();
+    for (r, rule) in PAIR_RULES.iter().enumerate().skip(5) {
+        for attempt in 0..30u64 {
+            let mut rng =
+                rand_chacha::ChaCha8Rng::seed_from_u64(seed * 1000 + r as u64 * 50 + attempt);
+            let (src, dst) = rule.sample(&mut rng);
+            let script = sample_script(src.kind, Split::Test, &mut rng);
+            let made: Option<Vec<_>> = [&src, &dst]
+                .iter()
+                .map(|l| {
+                    let scene = l.scene().ok()?;
+                    let b = bind(&script, l, &scene).ok()?;
+                    let clip = perform(&b.plan);
+                    check(&clip, &scene)
+                        .0
+                        .failures()
+                        .is_empty()
+                        .then_some((clip, scene))
+                })
+                .collect();
+            let Some(made) = made else { continue };
+            // Instants inside the activities, the same for both (the pair shares its timings).
+            let t_at = script.walk_in + script.turn + script.transition;
+            let frames: Vec<usize> = [0.4f32, 0.8]
+                .iter()
+                .map(|f| ((t_at + f * script.activity_time()) * 30.0) as usize)
+                .collect();
+            let mut cells = Vec::new();
+            for (i, (clip, scene)) in made.iter().enumerate() {
+                let role = if i == 0 { "source" } else { "target" };
+                cells.extend(clip_cells(
+                    clip,
+                    scene,
+                    &frames,
+                    size,
+                    &format!("{} {role}", rule.name()),
+                )?);
+            }
+            // Order: source f0, target f0, source f1, target f1.
+            let [a, b, c, d]: [tiny_skia::Pixmap; 4] = cells
+                .try_into()
+                .map_err(|_| RenderError::Encode("pair cells".into()))?;
+            rows.push(vec![a, c, b, d]);
+            break;
+        }
+    }
+    sheet_png(&rows, 4)
+}

@@ -1,7 +1,7 @@
 //! Whole-body pose from a few targets: hips, heading, trunk lean, feet, wrists, gaze. The limbs
 //! are solved with analytic two-bone IK; everything else is distributed rotation.
 
-use super::ik::{bend_direction, from_xy, from_yz, two_bone};
+use super::ik::{bend_direction, from_xy, from_yx, two_bone};
 use crate::skeleton::{GlobalPose, Joint, Pose, Skeleton};
 use glam::{Quat, Vec3};
 
@@ -161,8 +161,13 @@ pub fn solve(skel: &Skeleton, t: &BodyTargets, scratch: &mut GlobalPose) -> Pose
         // must not flip the knee to the other side.
         let pole = (fwd + foot_fwd * 0.5).normalize_or(fwd);
         let (k, a) = two_bone(h, foot.ankle, l1, l2, pole);
-        let g_thigh = from_yz(h - k, pole);
-        let g_shin = from_yz(k - a, pole);
+        // Both bones share the knee's hinge (local +X): the normal of the plane the leg bends
+        // in. Building the frames from it (not from the pole per bone) keeps them from
+        // flipping when a shin points along the pole (feet far forward).
+        let u = (a - h).normalize_or(-up);
+        let hinge = bend_direction(u, pole).cross(u).normalize_or(yaw * Vec3::X);
+        let g_thigh = from_yx(h - k, hinge);
+        let g_shin = from_yx(k - a, hinge);
         let g_foot = Quat::from_rotation_y(foot.yaw) * Quat::from_rotation_x(foot.pitch);
         let g_hips = scratch.rotations[Joint::Hips.index()];
         pose.rotations[hip.index()] = g_hips.inverse() * g_thigh;

@@ -38,6 +38,14 @@ pub fn from_yz(y: Vec3, z_hint: Vec3) -> Quat {
     Quat::from_mat3(&Mat3::from_cols(x, y, z)).normalize()
 }
 
+/// The rotation whose local +Y lands on `y` exactly and local +X as close to `x_hint` as it can.
+pub fn from_yx(y: Vec3, x_hint: Vec3) -> Quat {
+    let y = y.normalize();
+    let x = bend_direction(y, x_hint);
+    let z = x.cross(y);
+    Quat::from_mat3(&Mat3::from_cols(x, y, z)).normalize()
+}
+
 /// The rotation whose local +X lands on `x` exactly and local +Y as close to `y_hint` as it can.
 pub fn from_xy(x: Vec3, y_hint: Vec3) -> Quat {
     let x = x.normalize();

@@ -133,54 +133,6 @@ fn sitting_on_a_chair_is_plausible() {
     }
 }
 
-#[test]
-#[ignore]
-fn debug_dump() {
-    use crate::skeleton::{CONTACT_SENSORS, Joint};
-    let scene = chair_scene(0.52);
-    let plan = sit_plan(1.92, 0.52);
-    let clip = perform(&plan);
-    let mut prev: Option<crate::skeleton::GlobalPose> = None;
-    for i in 0..clip.len() {
-        let g = clip.global(i);
-        let mut worst = (0.0f32, "");
-        for s in &CONTACT_SENSORS {
-            if let Some(p) = scene.closest_furniture_point(g.position(s.joint), s.radius(1.8)) {
-                let pen = s.radius(1.8) - p.distance;
-                if pen > worst.0 {
-                    worst = (pen, s.joint.name());
-                }
-            }
-        }
-        let lt = g.position(Joint::LeftToeBase);
-        let rt = g.position(Joint::RightToeBase);
-        let (ls, rs) = prev.map_or((0.0, 0.0), |p| {
-            (
-                (lt - p.position(Joint::LeftToeBase)).with_y(0.0).length() * 30.0,
-                (rt - p.position(Joint::RightToeBase)).with_y(0.0).length() * 30.0,
-            )
-        });
-        println!(
-            "{i:3} {:9} lf {:.2} {:.2} {:.2} hips {:5.2} {:5.2} {:5.2} Lt {:5.3} {:5.2} Rt {:5.3} {:5.2} pen {:.3} {} int {:?}",
-            clip.segments[i],
-            g.position(Joint::LeftFoot).x,
-            g.position(Joint::LeftFoot).y,
-            g.position(Joint::LeftFoot).z,
-            g.position(Joint::Hips).x,
-            g.position(Joint::Hips).y,
-            g.position(Joint::Hips).z,
-            lt.y,
-            ls,
-            rt.y,
-            rs,
-            worst.0,
-            worst.1,
-            clip.intended[i].map(|l| l.map(|l| l.name()).unwrap_or("-"))
-        );
-        prev = Some(g);
-    }
-}
-
 /// Every layout kind yields plausible clips within the dataset writer's attempt budget, and
 /// each accepted clip meets every bound (penetration, FS, seat gap, bends, smoothness, contacts).
 #[test]
