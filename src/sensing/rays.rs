@@ -125,20 +125,42 @@ impl Default for InterFaceRays {
 impl InterFaceRays {
     /// Cast all 540 rays on `scene` from `root`, overwriting this buffer (no allocation).
     pub fn cast(&mut self, scene: &Scene, root: &Root) {
+        // Only the 20 directions need rotating: vertical rays go straight down (exactly, so the
+        // scene answers them from its column grid) from points along those directions, and
+        // horizontal rays start on the root's vertical axis. A hit in R's frame is the local
+        // ray's origin + t · direction, so no hit is rotated back either.
         let rot = root.rotation();
-        let inv = rot.inverse();
-        for (i, ray) in LOCAL_RAYS.iter().enumerate() {
-            let origin = root.position + rot * ray.origin;
-            let dir = rot * ray.dir;
-            match scene.cast_ray(origin, dir) {
-                Some(hit) => {
-                    self.points[i] = inv * (hit.point - root.position);
-                    self.labels[i] = hit.label;
-                }
-                None => {
-                    self.points[i] = MISS_POINT;
-                    self.labels[i] = Label::Null;
-                }
+        let local = &*LOCAL_RAYS;
+        let world: [Vec3; DIRECTIONS] =
+            std::array::from_fn(|d| rot * local[horizontal_index(d, 0)].dir);
+        let mut set = |i: usize, hit: Option<crate::scene::RayHit>, l: &LocalRay| match hit {
+            Some(h) => {
+                self.points[i] = l.origin + l.dir * h.t;
+                self.labels[i] = h.label;
+            }
+            None => {
+                self.points[i] = MISS_POINT;
+                self.labels[i] = Label::Null;
+            }
+        };
+        for (d, w) in world.iter().enumerate() {
+            for j in 0..RADII {
+                let i = vertical_index(d, j);
+                let l = &local[i];
+                let r = MAX_RADIUS * (j + 1) as f32 / RADII as f32;
+                let origin = root.position + *w * r + Vec3::Y * VERTICAL_START_Y;
+                set(i, scene.cast_ray(origin, Vec3::NEG_Y), l);
+            }
+        }
+        for (d, w) in world.iter().enumerate() {
+            for k in 0..HEIGHTS {
+                let i = horizontal_index(d, k);
+                let l = &local[i];
+                set(
+                    i,
+                    scene.cast_ray(root.position + Vec3::Y * l.origin.y, *w),
+                    l,
+                );
             }
         }
     }

@@ -699,3 +699,18 @@ fn show() {
         }
     }
 }
+
+#[test]
+fn every_layout_exports_to_glb_and_reads_back_identically() {
+    use crate::scene::export::to_glb_bytes;
+    use crate::scene::import::{Format, ImportOptions, load_bytes};
+    for (kind, split, seed, layout) in all_layouts().filter(|(k, ..)| *k != LayoutKind::Empty) {
+        let what = format!("{kind} {split:?} seed {seed}");
+        let scene = layout.scene().unwrap();
+        let glb = to_glb_bytes(&layout.meshes).unwrap();
+        let back = load_bytes("layout.glb", &glb, Format::Glb, &ImportOptions::default())
+            .unwrap_or_else(|e| panic!("{what}: {e}"));
+        assert_eq!(back.id(), scene.id(), "{what}");
+        assert_eq!(back.stats().triangles, scene.stats().triangles, "{what}");
+    }
+}
