@@ -630,17 +630,7 @@ mod tests {
                     // Random soup, as in the scene properties.
                     _ => {
                         m.positions = pts;
-                        let n = m.positions.len() as u64;
-                        let mut s = seed;
-                        for _ in 0..n {
-                            let mut next = || {
-                                s = s
-                                    .wrapping_mul(6364136223846793005)
-                                    .wrapping_add(1442695040888963407);
-                                ((s >> 33) % n) as u32
-                            };
-                            m.triangles.push([next(), next(), next()]);
-                        }
+                        crate::scene::tests::push_random_triangles(&mut m, seed);
                     }
                 }
                 m

@@ -168,6 +168,22 @@ fn empty_scene_is_ground_only() {
     assert!(s.bounds().is_none());
 }
 
+/// As many triangles as the mesh has vertices, over random vertex triples (a deterministic
+/// LCG from `seed`): degenerate ones included, as real soups have them.
+pub(crate) fn push_random_triangles(m: &mut Mesh, seed: u64) {
+    let n = m.positions.len() as u64;
+    let mut s = seed;
+    let mut next = || {
+        s = s
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
+        ((s >> 33) % n) as u32
+    };
+    for _ in 0..n {
+        m.triangles.push([next(), next(), next()]);
+    }
+}
+
 mod properties {
     use super::*;
     use proptest::prelude::*;
@@ -193,17 +209,7 @@ mod properties {
                     .into_iter()
                     .map(|p| Vec3::from_array(p) + Vec3::Y * 2.0)
                     .collect();
-                let n = m.positions.len() as u64;
-                let mut s = seed;
-                for _ in 0..n {
-                    let mut next = || {
-                        s = s
-                            .wrapping_mul(6364136223846793005)
-                            .wrapping_add(1442695040888963407);
-                        ((s >> 33) % n) as u32
-                    };
-                    m.triangles.push([next(), next(), next()]);
-                }
+                push_random_triangles(&mut m, seed);
                 m
             })
     }

@@ -104,6 +104,39 @@ pub struct ClipMeta {
     pub pair: Option<PairMeta>,
 }
 
+impl ClipMeta {
+    /// The manifest entry of a clip made from `script` in `layout` (id and first frame are set
+    /// when it is recorded).
+    #[allow(clippy::too_many_arguments)]
+    fn new(
+        split: &'static str,
+        layout: &Layout,
+        script: Script,
+        bound: super::script::Bound,
+        clip: &Clip,
+        report: ClipReport,
+        attempts: u32,
+        pair: Option<PairMeta>,
+    ) -> ClipMeta {
+        ClipMeta {
+            id: 0,
+            split,
+            layout: layout.kind,
+            layout_params: layout.params.clone(),
+            height: script.height,
+            script,
+            posture: bound.posture,
+            activities: bound.activities,
+            adaptations: bound.adaptations,
+            frames: clip.len(),
+            first_frame: 0,
+            attempts,
+            report,
+            pair,
+        }
+    }
+}
+
 #[derive(Clone, Debug, Serialize)]
 pub struct PairMeta {
     pub pair_id: u32,
@@ -217,22 +250,16 @@ fn make_single(seed: u64, split: Split, index: usize) -> Result<Made, DatasetErr
         match attempt(&script, &layout) {
             Ok((clip, bound, report, scene)) => {
                 let features = clip_features(&clip, &scene);
-                let meta = ClipMeta {
-                    id: 0,
-                    split: split_name(split),
-                    layout: kind,
-                    layout_params: layout.params.clone(),
-                    height: script.height,
+                let meta = ClipMeta::new(
+                    split_name(split),
+                    &layout,
                     script,
-                    posture: bound.posture,
-                    activities: bound.activities,
-                    adaptations: bound.adaptations,
-                    frames: clip.len(),
-                    first_frame: 0,
-                    attempts: a + 1,
+                    bound,
+                    &clip,
                     report,
-                    pair: None,
-                };
+                    a + 1,
+                    None,
+                );
                 return Ok(Made {
                     meta,
                     features,
@@ -265,26 +292,20 @@ fn make_pair(seed: u64, index: usize) -> Result<[Made; 2], DatasetError> {
                     |(role, layout, (clip, bound, report, scene))| {
                         let features = clip_features(&clip, &scene);
                         Made {
-                            meta: ClipMeta {
-                                id: 0,
-                                split: "paired",
-                                layout: layout.kind,
-                                layout_params: layout.params.clone(),
-                                height: script.height,
-                                script: script.clone(),
-                                posture: bound.posture,
-                                activities: bound.activities,
-                                adaptations: bound.adaptations,
-                                frames: clip.len(),
-                                first_frame: 0,
-                                attempts: a + 1,
+                            meta: ClipMeta::new(
+                                "paired",
+                                &layout,
+                                script.clone(),
+                                bound,
+                                &clip,
                                 report,
-                                pair: Some(PairMeta {
+                                a + 1,
+                                Some(PairMeta {
                                     pair_id: index as u32,
                                     role,
                                     rule: rule.name(),
                                 }),
-                            },
+                            ),
                             features,
                             rejections: Vec::new(),
                         }
