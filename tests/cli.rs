@@ -49,14 +49,7 @@ fn obj_box(name: &str, min: [f32; 3], max: [f32; 3]) -> String {
         s += &format!("v {} {} {}\n", c(0), c(1), c(2));
     }
     // Corner i has bit0 = x, bit1 = y, bit2 = z (1-based in OBJ).
-    for [a, b, c, d] in [
-        [0, 4, 6, 2],
-        [1, 3, 7, 5],
-        [0, 1, 5, 4],
-        [2, 6, 7, 3],
-        [0, 2, 3, 1],
-        [4, 5, 7, 6],
-    ] {
+    for [a, b, c, d] in interfacerays::scene::mesh::BOX_FACES {
         s += &format!("f {} {} {}\n", a + 1, b + 1, c + 1);
         s += &format!("f {} {} {}\n", a + 1, c + 1, d + 1);
     }

@@ -3,6 +3,17 @@
 use super::Label;
 use glam::{Affine3A, Vec3};
 
+/// The six quads of a box whose corner i has bit0 = x, bit1 = y, bit2 = z (min or max), each
+/// counter-clockwise seen from outside: −x, +x, −y, +y, −z, +z.
+pub const BOX_FACES: [[u32; 4]; 6] = [
+    [0, 4, 6, 2],
+    [1, 3, 7, 5],
+    [0, 1, 5, 4],
+    [2, 6, 7, 3],
+    [0, 2, 3, 1],
+    [4, 5, 7, 6],
+];
+
 /// One labelled triangle mesh with its transform into the scene (metres, Y up).
 #[derive(Clone, Debug)]
 pub struct Mesh {
@@ -38,16 +49,7 @@ impl Mesh {
                 if i & 4 == 0 { min.z } else { max.z },
             ));
         }
-        // Corner i has bit0 = x, bit1 = y, bit2 = z. Two triangles per face, CCW seen from outside.
-        const FACES: [[u32; 4]; 6] = [
-            [0, 4, 6, 2], // -x
-            [1, 3, 7, 5], // +x
-            [0, 1, 5, 4], // -y
-            [2, 6, 7, 3], // +y
-            [0, 2, 3, 1], // -z
-            [4, 5, 7, 6], // +z
-        ];
-        for [a, b, c, d] in FACES {
+        for [a, b, c, d] in BOX_FACES {
             self.triangles.push([base + a, base + b, base + c]);
             self.triangles.push([base + a, base + c, base + d]);
         }

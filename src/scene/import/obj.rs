@@ -184,15 +184,8 @@ mod tests {
                 c(4, min.z, max.z)
             );
         }
-        for f in [
-            [0, 4, 6, 2],
-            [1, 3, 7, 5],
-            [0, 1, 5, 4],
-            [2, 6, 7, 3],
-            [0, 2, 3, 1],
-            [4, 5, 7, 6],
-        ] {
-            let [a, b, c, d] = f.map(|k| k + first);
+        for f in crate::scene::mesh::BOX_FACES {
+            let [a, b, c, d] = f.map(|k| k as usize + first);
             // Texture/normal references point nowhere: they are dropped before tobj sees them.
             s += &format!("f {a}/1/1 {b}/1/1 {c}/1/1 {d}/1/1\n");
         }

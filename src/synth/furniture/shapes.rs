@@ -4,15 +4,8 @@
 use crate::scene::Mesh;
 use glam::Vec3;
 
-/// Corner i has bit0 = u, bit1 = v, bit2 = n (as in `Mesh::push_box`).
-const BOX_FACES: [[u32; 4]; 6] = [
-    [0, 4, 6, 2],
-    [1, 3, 7, 5],
-    [0, 1, 5, 4],
-    [2, 6, 7, 3],
-    [0, 2, 3, 1],
-    [4, 5, 7, 6],
-];
+// Corner i has bit0 = u, bit1 = v, bit2 = n (as in `Mesh::push_box`).
+use crate::scene::mesh::BOX_FACES;
 
 pub(super) trait MeshShapes {
     /// A box centred at `center` with edges along the orthonormal, right-handed `axes`
