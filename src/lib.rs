@@ -9,4 +9,5 @@ pub mod render;
 pub mod scene;
 pub mod sensing;
 pub mod skeleton;
+pub mod solve;
 pub mod synth;
