@@ -218,26 +218,34 @@ impl Solver {
         let (jtj, jtr) = (&mut self.jtj, &mut self.jtr);
         let mut cost = 0.0;
         let mut row = [0.0f64; PARAMS];
-        // A row touches at most 3 + 3·(chain length) parameters: accumulate only those.
-        let mut nz = [0usize; PARAMS];
+        // World rotation axes of every joint, once per linearisation (columns of its matrix).
+        let axes: [[Vec3; 3]; JOINT_COUNT] = std::array::from_fn(|a| {
+            let m = glam::Mat3::from_quat(g.rotations[a]);
+            [m.x_axis, m.y_axis, m.z_axis]
+        });
         residuals(&g, pose, t, w, |r, kind, scale| {
             cost += (r as f64) * (r as f64);
             row.iter_mut().for_each(|x| *x = 0.0);
-            fill_row(&g, kind, scale, &mut row);
-            let mut n = 0;
-            for (i, &v) in row.iter().enumerate() {
-                if v != 0.0 {
-                    nz[n] = i;
-                    n += 1;
+            let (lo, hi) = fill_row(&g, &axes, kind, scale, &mut row);
+            // Upper triangle only, over the row's non-zero span: contiguous and vectorisable.
+            for a in lo..hi {
+                let ra = row[a];
+                if ra == 0.0 {
+                    continue;
                 }
-            }
-            for &a in &nz[..n] {
-                jtr[a] += row[a] * r as f64;
-                for &b in &nz[..n] {
-                    jtj[a * PARAMS + b] += row[a] * row[b];
+                jtr[a] += ra * r as f64;
+                let dst = &mut jtj[a * PARAMS + a..a * PARAMS + hi];
+                for (d, &rb) in dst.iter_mut().zip(&row[a..hi]) {
+                    *d += ra * rb;
                 }
             }
         });
+        // Mirror the upper triangle.
+        for a in 0..PARAMS {
+            for b in 0..a {
+                jtj[a * PARAMS + b] = jtj[b * PARAMS + a];
+            }
+        }
         cost
     }
 }
@@ -299,11 +307,20 @@ fn residuals(
     }
 }
 
-/// One Jacobian row (times its weight).
-fn fill_row(g: &GlobalPose, kind: Kind, scale: f32, row: &mut [f64; PARAMS]) {
+/// One Jacobian row (times its weight); returns the half-open index span it may touch.
+fn fill_row(
+    g: &GlobalPose,
+    axes: &[[Vec3; 3]; JOINT_COUNT],
+    kind: Kind,
+    scale: f32,
+    row: &mut [f64; PARAMS],
+) -> (usize, usize) {
     let s = scale as f64;
     match kind {
-        Kind::Param(i) => row[i] = s,
+        Kind::Param(i) => {
+            row[i] = s;
+            (i, i + 1)
+        }
         Kind::Position(j, c) => {
             row[c] = s;
             let p = g.position(j);
@@ -312,12 +329,12 @@ fn fill_row(g: &GlobalPose, kind: Kind, scale: f32, row: &mut [f64; PARAMS]) {
                 if bits & (1 << a) == 0 {
                     continue;
                 }
-                let pa = g.positions[a];
-                for k in 0..3 {
-                    let axis = g.rotations[a] * Vec3::AXES[k];
-                    row[3 + 3 * a + k] = s * axis.cross(p - pa)[c] as f64;
+                let d = p - g.positions[a];
+                for (k, axis) in axes[a].iter().enumerate() {
+                    row[3 + 3 * a + k] = s * axis.cross(d)[c] as f64;
                 }
             }
+            (0, 3 + 3 * (j.index() + 1))
         }
         Kind::Axis(j, local, c) => {
             let v = g.rotations[j.index()] * local;
@@ -326,11 +343,11 @@ fn fill_row(g: &GlobalPose, kind: Kind, scale: f32, row: &mut [f64; PARAMS]) {
                 if bits & (1 << a) == 0 {
                     continue;
                 }
-                for k in 0..3 {
-                    let axis = g.rotations[a] * Vec3::AXES[k];
+                for (k, axis) in axes[a].iter().enumerate() {
                     row[3 + 3 * a + k] = s * axis.cross(v)[c] as f64;
                 }
             }
+            (3, 3 + 3 * (j.index() + 1))
         }
     }
 }
