@@ -1,6 +1,25 @@
 //! Dense symmetric positive-definite solve (Cholesky) for the LM normal equations: 78 unknowns,
 //! row-major, buffers owned by the caller.
 
+/// Dot product with four independent accumulators, so the compiler can vectorise it (a
+/// single running sum is a dependency chain it may not reorder).
+#[inline]
+fn dot(x: &[f64], y: &[f64]) -> f64 {
+    let mut acc = [0.0f64; 4];
+    let (xc, yc) = (x.chunks_exact(4), y.chunks_exact(4));
+    let (xr, yr) = (xc.remainder(), yc.remainder());
+    for (a, b) in xc.zip(yc) {
+        for k in 0..4 {
+            acc[k] += a[k] * b[k];
+        }
+    }
+    let mut s = (acc[0] + acc[1]) + (acc[2] + acc[3]);
+    for (a, b) in xr.iter().zip(yr) {
+        s += a * b;
+    }
+    s
+}
+
 /// Solve `a · x = b` in place for a symmetric positive-definite `n × n` matrix `a` (row-major,
 /// overwritten by its Cholesky factor). `b` becomes `x`. Returns false if `a` is not positive
 /// definite (the caller raises the damping and tries again).
@@ -8,20 +27,14 @@ pub fn cholesky_solve(a: &mut [f64], b: &mut [f64], n: usize) -> bool {
     debug_assert_eq!(a.len(), n * n);
     debug_assert_eq!(b.len(), n);
     for j in 0..n {
-        let mut d = a[j * n + j];
-        for k in 0..j {
-            d -= a[j * n + k] * a[j * n + k];
-        }
+        let d = a[j * n + j] - dot(&a[j * n..j * n + j], &a[j * n..j * n + j]);
         if d <= 0.0 || !d.is_finite() {
             return false;
         }
         let d = d.sqrt();
         a[j * n + j] = d;
         for i in j + 1..n {
-            let mut s = a[i * n + j];
-            for k in 0..j {
-                s -= a[i * n + k] * a[j * n + k];
-            }
+            let s = a[i * n + j] - dot(&a[i * n..i * n + j], &a[j * n..j * n + j]);
             a[i * n + j] = s / d;
         }
     }
