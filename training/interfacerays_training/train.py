@@ -1,0 +1,207 @@
+"""Train the IIW generator and/or the key-pose generator.
+
+    python -m interfacerays_training.train --data DIR --out DIR [--model iiw|keypose|both]
+        [--epochs N] [--batch B] [--variant ours|ours_l|ours_il|voxel|cylinder|voxel_cylinder] [--tiny]
+
+Checkpoints go to OUT/<kind>/ckpt-<epoch>.pt after every epoch; a rerun resumes from the latest.
+The IIW generator is trained first; the key-pose generator then uses it frozen (z = 0, as at
+inference) to produce Ê^IIW, and is trained on clip subsequences with scheduled sampling: with a
+probability rising over epochs, frame t's `prev_key_pose` is replaced by the model's own prediction
+for t−1, re-framed into R_t (`data.reframe_prev_key_pose`), so the autoregressive model learns to
+live with its own errors.
+
+The IIW generator is trained on ground-truth history only: its history comes from the key-pose
+generator at inference, which does not exist yet while it trains. (TODO: a joint fine-tune pass.)
+"""
+
+from __future__ import annotations
+
+import argparse
+import contextlib
+import random
+import re
+import time
+from pathlib import Path
+
+import torch
+from tqdm import tqdm
+
+from . import N_KEY_JOINTS
+from .data import Dataset, build_features, compute_stats, manifest_sha256, reframe_prev_key_pose
+from .models import KINDS, VARIANTS, Decoder, Generator, ModelConfig, uses_iiw
+
+
+def latest_checkpoint(d: Path) -> Path | None:
+    cks = sorted(d.glob("ckpt-*.pt"), key=lambda p: int(re.findall(r"\d+", p.stem)[0]))
+    return cks[-1] if cks else None
+
+
+def load_generator(path: Path) -> Generator:
+    """Rebuild a generator (config, stats buffers, weights) from a checkpoint."""
+    ck = torch.load(path, map_location="cpu", weights_only=False)
+    gen = Generator(ModelConfig(**ck["config"]))
+    gen.load_state_dict(ck["model"])
+    return gen
+
+
+def ss_probability(epoch: int, epochs: int, p_max: float) -> float:
+    """Scheduled-sampling probability: 0 in the first epoch, rising linearly to p_max."""
+    return 0.0 if epochs <= 1 else p_max * epoch / (epochs - 1)
+
+
+def _autocast(enabled: bool) -> contextlib.AbstractContextManager:
+    return torch.autocast("cpu", dtype=torch.bfloat16) if enabled else contextlib.nullcontext()
+
+
+@torch.no_grad()
+def iiw_for(iiw_dec: Decoder | None, raw: dict[str, torch.Tensor]) -> torch.Tensor | None:
+    """Ê^IIW from the frozen IIW generator at z = 0 (the deterministic inference setting)."""
+    if iiw_dec is None:
+        return None
+    b = raw["contact_body"].shape[0]
+    z = torch.zeros(b, iiw_dec.cfg.latent)
+    return iiw_dec.forward_dict(raw, z)
+
+
+def train_one(kind: str, args: argparse.Namespace, stats: dict, train: Dataset, out: Path,
+              iiw_dec: Decoder | None = None) -> Path:
+    """Train one generator to `args.epochs` epochs (resuming), return the last checkpoint path."""
+    cfg = ModelConfig.tiny(kind, args.variant) if args.tiny else ModelConfig(kind=kind, variant=args.variant)
+    d = out / kind
+    d.mkdir(parents=True, exist_ok=True)
+    gen = Generator(cfg)
+    gen.decoder.set_stats(stats)
+    opt = torch.optim.Adam(gen.parameters(), lr=args.lr, fused=False)
+    start = 0
+    last = latest_checkpoint(d)
+    if last is not None:
+        ck = torch.load(last, map_location="cpu", weights_only=False)
+        if ck["config"] != cfg.to_dict():
+            raise SystemExit(f"{last}: checkpoint config {ck['config']} differs from {cfg.to_dict()}; use another --out")
+        gen.load_state_dict(ck["model"])
+        opt.load_state_dict(ck["optim"])
+        start = ck["epoch"] + 1
+        print(f"[{kind}] resuming from {last} (epoch {start})")
+    window = args.window if kind == "keypose" else 1
+    rng = random.Random(args.seed)
+    torch.manual_seed(args.seed)
+    path = last
+    for epoch in range(start, args.epochs):
+        p_ss = ss_probability(epoch, args.epochs, args.ss_max) if kind == "keypose" else 0.0
+        gen.train()
+        order = list(range(len(train.shards)))
+        rng.shuffle(order)
+        totals = {"loss": 0.0, "rec": 0.0, "kl": 0.0, "n": 0}
+        bar = tqdm(total=len(train.windows(window)) // args.batch if args.max_steps is None else args.max_steps,
+                   desc=f"{kind} epoch {epoch + 1}/{args.epochs} p_ss={p_ss:.2f}", unit="step", mininterval=2.0, disable=args.quiet)
+        steps = 0
+        for si, fr in train.iter_shards(order=order):
+            feats = build_features(fr)
+            starts = [s for (sh, s) in train.windows(window) if sh == si]
+            rng.shuffle(starts)
+            for b0 in range(0, len(starts) - args.batch + 1, args.batch):
+                if args.max_steps is not None and steps >= args.max_steps:
+                    break
+                rows = torch.tensor(starts[b0:b0 + args.batch])
+                loss, rec, kl = _step(gen, opt, feats, rows, window, p_ss, iiw_dec, args.bf16)
+                steps += 1
+                totals["loss"] += loss
+                totals["rec"] += rec
+                totals["kl"] += kl
+                totals["n"] += 1
+                bar.update(1)
+                bar.set_postfix(loss=f"{loss:.4f}", rec=f"{rec:.4f}", kl=f"{kl:.3f}")
+        bar.close()
+        n = max(1, totals["n"])
+        path = d / f"ckpt-{epoch:04d}.pt"
+        torch.save({"config": cfg.to_dict(), "model": gen.state_dict(), "optim": opt.state_dict(),
+                    "epoch": epoch, "variant": args.variant, "data_sha256": manifest_sha256(args.data),
+                    "ray_pattern": train.manifest["ray_pattern"],
+                    "mean_loss": totals["loss"] / n, "mean_rec": totals["rec"] / n, "mean_kl": totals["kl"] / n},
+                   path)
+        print(f"[{kind}] epoch {epoch + 1}: loss {totals['loss'] / n:.5f} rec {totals['rec'] / n:.5f} "
+              f"kl {totals['kl'] / n:.4f} -> {path}")
+    if path is None:
+        raise SystemExit(f"[{kind}] no epochs to run and no checkpoint in {d}")
+    return path
+
+
+def _step(gen: Generator, opt: torch.optim.Optimizer, feats: dict[str, torch.Tensor], rows: torch.Tensor,
+          window: int, p_ss: float, iiw_dec: Decoder | None, bf16: bool) -> tuple[float, float, float]:
+    """One optimiser step over a batch of `window`-frame subsequences starting at `rows`."""
+    opt.zero_grad(set_to_none=True)
+    total = rec = kl = 0.0
+    prev_pred: torch.Tensor | None = None
+    loss_sum: torch.Tensor | None = None
+    for t in range(window):
+        raw = {k: v[rows + t] for k, v in feats.items()}
+        if t > 0 and p_ss > 0 and prev_pred is not None:
+            own = reframe_prev_key_pose(prev_pred.reshape(-1, N_KEY_JOINTS, 9), raw["root_vel_hist"][:, -3:])
+            use = (torch.rand(len(rows)) < p_ss)[:, None]
+            raw["prev_key_pose"] = torch.where(use, own.reshape(len(rows), -1), raw["prev_key_pose"])
+        if gen.cfg.kind == "keypose" and uses_iiw(gen.cfg.variant):
+            raw["iiw"] = iiw_for(iiw_dec, raw) if iiw_dec is not None else raw["iiw"]
+        with _autocast(bf16):
+            parts = gen.loss(raw)
+        prev_pred = parts.pred.detach().float()
+        loss_sum = parts.total if loss_sum is None else loss_sum + parts.total
+        total += float(parts.total.detach())
+        rec += float(parts.rec)
+        kl += float(parts.kl)
+    assert loss_sum is not None
+    (loss_sum / window).backward()
+    opt.step()
+    return total / window, rec / window, kl / window
+
+
+def main(argv: list[str] | None = None) -> None:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--data", required=True, type=Path)
+    ap.add_argument("--out", required=True, type=Path)
+    ap.add_argument("--model", choices=[*KINDS, "both"], default="both")
+    ap.add_argument("--epochs", type=int, default=10)
+    ap.add_argument("--batch", type=int, default=64)
+    ap.add_argument("--variant", choices=VARIANTS, default="ours")
+    ap.add_argument("--tiny", action="store_true", help="small networks (tests, smoke runs)")
+    ap.add_argument("--lr", type=float, default=1e-4 * 3)
+    ap.add_argument("--window", type=int, default=8, help="subsequence length for scheduled sampling")
+    ap.add_argument("--ss-max", type=float, default=0.5, help="final scheduled-sampling probability")
+    ap.add_argument("--max-steps", type=int, default=None, help="cap on steps per epoch")
+    ap.add_argument("--iiw-ckpt", type=Path, default=None, help="frozen IIW generator for --model keypose")
+    ap.add_argument("--no-bf16", dest="bf16", action="store_false", help="train in fp32 (bf16 autocast is ~2x faster on CPU)")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--quiet", action="store_true", help="no progress bars")
+    args = ap.parse_args(argv)
+
+    t0 = time.time()
+    train = Dataset(args.data, "train")  # validates manifest and every shard before any training
+    print(f"validated {args.data} train: {train.num_frames} frames, {len(train.shards)} shards, "
+          f"{len(train.runs)} clip runs in {time.time() - t0:.1f}s")
+    args.out.mkdir(parents=True, exist_ok=True)
+    stats_path = args.out / "stats.pt"
+    if stats_path.exists():
+        stats = torch.load(stats_path, weights_only=False)
+    else:
+        stats = compute_stats(train)
+        torch.save(stats, stats_path)
+
+    if args.variant in ("voxel", "cylinder", "voxel_cylinder", "ours_il") and args.model == "both":
+        args.model = "keypose" if args.variant != "ours_il" else "both"
+    iiw_dec: Decoder | None = None
+    if args.model in ("iiw", "both") and args.variant in ("ours", "ours_l", "ours_il"):
+        ck = train_one("iiw", args, stats, train, args.out)
+        iiw_dec = load_generator(ck).decoder.eval()
+    if args.model in ("keypose", "both"):
+        if uses_iiw(args.variant) and iiw_dec is None:
+            ck = args.iiw_ckpt or latest_checkpoint(args.out / "iiw")
+            if ck is None:
+                raise SystemExit("keypose needs a trained IIW generator: pass --iiw-ckpt or train --model iiw first")
+            iiw_dec = load_generator(ck).decoder.eval()
+        if iiw_dec is not None:
+            for p in iiw_dec.parameters():
+                p.requires_grad_(False)
+        train_one("keypose", args, stats, train, args.out, iiw_dec if uses_iiw(args.variant) else None)
+
+
+if __name__ == "__main__":
+    main()
