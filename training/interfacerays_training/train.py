@@ -146,8 +146,8 @@ def _step(gen: Generator, opt: torch.optim.Optimizer, feats: dict[str, torch.Ten
         prev_pred = parts.pred.detach().float()
         loss_sum = parts.total if loss_sum is None else loss_sum + parts.total
         total += float(parts.total.detach())
-        rec += float(parts.rec)
-        kl += float(parts.kl)
+        rec += float(parts.rec.detach())
+        kl += float(parts.kl.detach())
     assert loss_sum is not None
     (loss_sum / window).backward()
     opt.step()
