@@ -65,7 +65,7 @@ class ModelConfig:
         assert self.kind in KINDS, self.kind
         assert self.variant in VARIANTS, self.variant
         if self.kind == "iiw":
-            assert self.variant in ("ours", "ours_l", "ours_il"), "baselines have no IIW generator"
+            assert uses_iiw(self.variant), "Ours-IL and the sensor baselines have no IIW generator"
 
     @staticmethod
     def tiny(kind: str, variant: str = "ours") -> "ModelConfig":

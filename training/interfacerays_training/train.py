@@ -78,6 +78,8 @@ def train_one(kind: str, args: argparse.Namespace, stats: dict, train: Dataset, 
         ck = torch.load(last, map_location="cpu", weights_only=False)
         if ck["config"] != cfg.to_dict():
             raise SystemExit(f"{last}: checkpoint config {ck['config']} differs from {cfg.to_dict()}; use another --out")
+        if ck["data_sha256"] != manifest_sha256(args.data):
+            print(f"[{kind}] warning: {last} was trained on another dataset (manifest hash differs)")
         gen.load_state_dict(ck["model"])
         opt.load_state_dict(ck["optim"])
         start = ck["epoch"] + 1
@@ -185,10 +187,11 @@ def main(argv: list[str] | None = None) -> None:
         stats = compute_stats(train)
         torch.save(stats, stats_path)
 
-    if args.variant in ("voxel", "cylinder", "voxel_cylinder", "ours_il") and args.model == "both":
-        args.model = "keypose" if args.variant != "ours_il" else "both"
+    has_iiw = uses_iiw(args.variant)  # Ours-IL and the sensor baselines have no IIW generator
+    if args.model == "iiw" and not has_iiw:
+        raise SystemExit(f"variant {args.variant} has no IIW generator")
     iiw_dec: Decoder | None = None
-    if args.model in ("iiw", "both") and args.variant in ("ours", "ours_l", "ours_il"):
+    if args.model in ("iiw", "both") and has_iiw:
         ck = train_one("iiw", args, stats, train, args.out)
         iiw_dec = load_generator(ck).decoder.eval()
     if args.model in ("keypose", "both"):
@@ -198,6 +201,8 @@ def main(argv: list[str] | None = None) -> None:
                 raise SystemExit("keypose needs a trained IIW generator: pass --iiw-ckpt or train --model iiw first")
             iiw_dec = load_generator(ck).decoder.eval()
         if iiw_dec is not None:
+            if iiw_dec.cfg.variant != args.variant:
+                raise SystemExit(f"IIW generator is variant {iiw_dec.cfg.variant}, training {args.variant}")
             for p in iiw_dec.parameters():
                 p.requires_grad_(False)
         train_one("keypose", args, stats, train, args.out, iiw_dec if uses_iiw(args.variant) else None)

@@ -51,7 +51,7 @@ def test_decoder_output_shapes(kind: str) -> None:
     assert cfg.input_names()[-1] == "z" and args[-1].shape == (3, cfg.latent)
 
 
-@pytest.mark.parametrize("kind,variant", [("iiw", v) for v in ("ours", "ours_l", "ours_il")]
+@pytest.mark.parametrize("kind,variant", [("iiw", v) for v in ("ours", "ours_l")]
                          + [("keypose", v) for v in VARIANTS])
 def test_decoder_parameter_budget(kind: str, variant: str) -> None:
     """Every shipped decoder (condition encoders + gating + experts) stays under 4 M parameters."""
