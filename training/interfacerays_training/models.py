@@ -10,7 +10,9 @@ Layout of one generator:
 * `PosteriorEncoder` – training only: (target, condition) → (mu, logvar).
 
 MoE blending is ONE matmul over all experts (weights stored as [in, K·out]) followed by a gate-
-weighted sum; building per-sample blended weight matrices was ~20× slower on CPU.
+weighted sum of the K outputs. Measured on the 2-core CPU box for the IIW output layer (B=64,
+192→3240, K=4, forward+backward): 7.9 ms this way vs 145 ms blending per-sample weight matrices
+(einsum + bmm), so the weights are never blended.
 """
 
 from __future__ import annotations
