@@ -170,7 +170,9 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--ss-max", type=float, default=0.5, help="final scheduled-sampling probability")
     ap.add_argument("--max-steps", type=int, default=None, help="cap on steps per epoch")
     ap.add_argument("--iiw-ckpt", type=Path, default=None, help="frozen IIW generator for --model keypose")
-    ap.add_argument("--no-bf16", dest="bf16", action="store_false", help="train in fp32 (bf16 autocast is ~2x faster on CPU)")
+    # Measured on the 2-core box with the full-size models, B=64 (IIW / key-pose step): fp32 46 / 27 ms,
+    # bf16 autocast 43 / 32 ms; at B=256 the two were within noise. So fp32 stays the default.
+    ap.add_argument("--bf16", action="store_true", help="bf16 autocast (no measurable gain at these sizes on CPU)")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--quiet", action="store_true", help="no progress bars")
     args = ap.parse_args(argv)

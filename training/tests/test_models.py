@@ -128,3 +128,29 @@ def test_reframe_inverts_a_known_root_step() -> None:
     assert torch.allclose(out[0, :, 0:3], torch.tensor([0.0, 1.0, 0.0]).expand(15, 3), atol=1e-6)
     assert torch.allclose(out[0, :, 3:6], torch.tensor([0.0, 1.0, 0.0]).expand(15, 3), atol=1e-6)
     assert torch.allclose(out[0, :, 6:9], torch.tensor([0.0, 0.0, 1.0]).expand(15, 3), atol=1e-6)
+
+
+def test_scheduled_sampling_feeds_reframed_own_prediction() -> None:
+    """With p=1 the history of frame t is the model's prediction for t−1, re-framed into R_t."""
+    from interfacerays_training.train import _step
+
+    cfg = ModelConfig.tiny("keypose", "ours_il")
+    gen = Generator(cfg)
+    feats = random_batch(cfg, 6, seed=3)
+    seen: list[dict[str, torch.Tensor]] = []
+    preds: list[torch.Tensor] = []
+    real_loss = gen.loss
+
+    def spy(raw, beta=0.1):
+        seen.append({k: v.clone() for k, v in raw.items()})
+        parts = real_loss(raw, beta)
+        preds.append(parts.pred.detach().clone())
+        return parts
+
+    gen.loss = spy  # type: ignore[method-assign]
+    opt = torch.optim.Adam(gen.parameters(), lr=1e-3, fused=False)
+    rows = torch.tensor([0, 2])
+    _step(gen, opt, feats, rows, window=2, p_ss=1.0, iiw_dec=None, bf16=False)
+    want = reframe_prev_key_pose(preds[0].reshape(-1, 15, 9), feats["root_vel_hist"][rows + 1][:, -3:]).reshape(2, -1)
+    assert torch.allclose(seen[1]["prev_key_pose"], want, atol=1e-6)
+    assert torch.equal(seen[0]["prev_key_pose"], feats["prev_key_pose"][rows])
