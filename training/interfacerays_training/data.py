@@ -208,15 +208,16 @@ class Dataset:
         for i in (order if order is not None else range(len(self.shards))):
             yield i, self.load_shard(i, keys)
 
-    def windows(self, length: int) -> list[tuple[int, int]]:
-        """(shard, first row) of every length-`length` window of consecutive frames of one clip.
+    def windows(self, length: int, stride: int = 1, offset: int = 0) -> list[tuple[int, int]]:
+        """(shard, first row) of length-`length` windows of consecutive frames of one clip.
 
         Scheduled sampling trains on such subsequences so the model's own prediction for t−1 can
-        replace the ground-truth history at t.
+        replace the ground-truth history at t. Training uses stride = length with a random offset
+        per epoch, so an epoch sees every frame about once instead of `length` times.
         """
         out = []
         for r in self.runs:
-            for s in range(r.start, r.start + r.length - length + 1):
+            for s in range(r.start + offset % max(1, stride), r.start + r.length - length + 1, stride):
                 out.append((r.shard, s))
         return out
 

@@ -27,7 +27,7 @@ import torch
 from tqdm import tqdm
 
 from . import N_KEY_JOINTS
-from .data import Dataset, build_features, compute_stats, manifest_sha256, reframe_prev_key_pose
+from .data import Dataset, DatasetError, build_features, compute_stats, manifest_sha256, reframe_prev_key_pose
 from .models import KINDS, VARIANTS, Decoder, Generator, ModelConfig, uses_iiw
 
 
@@ -63,8 +63,50 @@ def iiw_for(iiw_dec: Decoder | None, raw: dict[str, torch.Tensor]) -> torch.Tens
     return iiw_dec.forward_dict(raw, z)
 
 
+def validation_mse(gen: Generator, val: dict[str, torch.Tensor] | None, iiw_dec: Decoder | None,
+                   batch: int = 256) -> float | None:
+    """Reconstruction MSE on held-out frames at z = 0 (inference setting), ground-truth history.
+
+    Same units as the training `rec` term (IIW: raw; key pose: normalised), so the two compare.
+    """
+    if val is None:
+        return None
+    dec = gen.decoder.eval()
+    total, n = 0.0, len(val["key_pose"])
+    with torch.no_grad():
+        for a in range(0, n, batch):
+            raw = {k: v[a:a + batch] for k, v in val.items()}
+            if dec.use_iiw and iiw_dec is not None:
+                raw["iiw"] = iiw_for(iiw_dec, raw)
+            z = torch.zeros(len(raw["key_pose"]), dec.cfg.latent)
+            pred = dec.forward_dict(raw, z)
+            if gen.cfg.kind == "iiw":
+                err = (pred - raw["iiw"]) ** 2
+            else:
+                err = (dec.out_norm(pred) - dec.out_norm(raw["key_pose"])) ** 2
+            total += float(err.mean()) * len(pred)
+    gen.train()
+    return total / n
+
+
+def load_validation(data: Path, frames: int) -> dict[str, torch.Tensor] | None:
+    """The first `frames` frames of the test split (None if absent or frames == 0)."""
+    if frames <= 0:
+        return None
+    try:
+        test = Dataset(data, "test")
+    except DatasetError as e:
+        if "no split" in str(e):
+            return None
+        raise
+    if not test.shards:
+        return None
+    fr = test.load_shard(0)
+    return {k: v[:frames] for k, v in build_features(fr).items()}
+
+
 def train_one(kind: str, args: argparse.Namespace, stats: dict, train: Dataset, out: Path,
-              iiw_dec: Decoder | None = None) -> Path:
+              iiw_dec: Decoder | None = None, val: dict[str, torch.Tensor] | None = None) -> Path:
     """Train one generator to `args.epochs` epochs (resuming), return the last checkpoint path."""
     cfg = ModelConfig.tiny(kind, args.variant) if args.tiny else ModelConfig(kind=kind, variant=args.variant)
     d = out / kind
@@ -94,12 +136,16 @@ def train_one(kind: str, args: argparse.Namespace, stats: dict, train: Dataset, 
         order = list(range(len(train.shards)))
         rng.shuffle(order)
         totals = {"loss": 0.0, "rec": 0.0, "kl": 0.0, "n": 0}
-        bar = tqdm(total=len(train.windows(window)) // args.batch if args.max_steps is None else args.max_steps,
+        all_windows = train.windows(window, stride=window, offset=rng.randrange(window))
+        by_shard: dict[int, list[int]] = {}
+        for sh, s0 in all_windows:
+            by_shard.setdefault(sh, []).append(s0)
+        bar = tqdm(total=len(all_windows) // args.batch if args.max_steps is None else args.max_steps,
                    desc=f"{kind} epoch {epoch + 1}/{args.epochs} p_ss={p_ss:.2f}", unit="step", mininterval=2.0, disable=args.quiet)
         steps = 0
         for si, fr in train.iter_shards(order=order):
             feats = build_features(fr)
-            starts = [s for (sh, s) in train.windows(window) if sh == si]
+            starts = by_shard.get(si, [])
             rng.shuffle(starts)
             for b0 in range(0, len(starts) - args.batch + 1, args.batch):
                 if args.max_steps is not None and steps >= args.max_steps:
@@ -115,14 +161,16 @@ def train_one(kind: str, args: argparse.Namespace, stats: dict, train: Dataset, 
                 bar.set_postfix(loss=f"{loss:.4f}", rec=f"{rec:.4f}", kl=f"{kl:.3f}")
         bar.close()
         n = max(1, totals["n"])
+        val_mse = validation_mse(gen, val, iiw_dec)
         path = d / f"ckpt-{epoch:04d}.pt"
         torch.save({"config": cfg.to_dict(), "model": gen.state_dict(), "optim": opt.state_dict(),
                     "epoch": epoch, "variant": args.variant, "data_sha256": manifest_sha256(args.data),
                     "ray_pattern": train.manifest["ray_pattern"],
-                    "mean_loss": totals["loss"] / n, "mean_rec": totals["rec"] / n, "mean_kl": totals["kl"] / n},
+                    "mean_loss": totals["loss"] / n, "mean_rec": totals["rec"] / n, "mean_kl": totals["kl"] / n,
+                    "val_mse": val_mse},
                    path)
         print(f"[{kind}] epoch {epoch + 1}: loss {totals['loss'] / n:.5f} rec {totals['rec'] / n:.5f} "
-              f"kl {totals['kl'] / n:.4f} -> {path}")
+              f"kl {totals['kl'] / n:.4f} val(z=0) {'-' if val_mse is None else f'{val_mse:.5f}'} -> {path}")
     if path is None:
         raise SystemExit(f"[{kind}] no epochs to run and no checkpoint in {d}")
     return path
@@ -173,6 +221,7 @@ def main(argv: list[str] | None = None) -> None:
     # Measured on the 2-core box with the full-size models, B=64 (IIW / key-pose step): fp32 46 / 27 ms,
     # bf16 autocast 43 / 32 ms; at B=256 the two were within noise. So fp32 stays the default.
     ap.add_argument("--bf16", action="store_true", help="bf16 autocast (no measurable gain at these sizes on CPU)")
+    ap.add_argument("--val-frames", type=int, default=2048, help="test-split frames for the per-epoch z=0 validation MSE (0: off)")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--quiet", action="store_true", help="no progress bars")
     args = ap.parse_args(argv)
@@ -189,12 +238,13 @@ def main(argv: list[str] | None = None) -> None:
         stats = compute_stats(train)
         torch.save(stats, stats_path)
 
+    val = load_validation(args.data, args.val_frames)
     has_iiw = uses_iiw(args.variant)  # Ours-IL and the sensor baselines have no IIW generator
     if args.model == "iiw" and not has_iiw:
         raise SystemExit(f"variant {args.variant} has no IIW generator")
     iiw_dec: Decoder | None = None
     if args.model in ("iiw", "both") and has_iiw:
-        ck = train_one("iiw", args, stats, train, args.out)
+        ck = train_one("iiw", args, stats, train, args.out, val=val)
         iiw_dec = load_generator(ck).decoder.eval()
     if args.model in ("keypose", "both"):
         if uses_iiw(args.variant) and iiw_dec is None:
@@ -207,7 +257,7 @@ def main(argv: list[str] | None = None) -> None:
                 raise SystemExit(f"IIW generator is variant {iiw_dec.cfg.variant}, training {args.variant}")
             for p in iiw_dec.parameters():
                 p.requires_grad_(False)
-        train_one("keypose", args, stats, train, args.out, iiw_dec if uses_iiw(args.variant) else None)
+        train_one("keypose", args, stats, train, args.out, iiw_dec if uses_iiw(args.variant) else None, val=val)
 
 
 if __name__ == "__main__":

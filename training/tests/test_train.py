@@ -19,7 +19,7 @@ def test_scheduled_sampling_rises() -> None:
 def test_train_resume_export(tiny_dir: Path, tmp_path: Path, capsys) -> None:
     out = tmp_path / "run"
     common = ["--data", str(tiny_dir), "--out", str(out), "--tiny", "--batch", "8", "--max-steps", "3",
-              "--window", "3", "--quiet"]
+              "--window", "3", "--quiet", "--val-frames", "32"]
     main(common + ["--epochs", "1"])
     assert (out / "iiw" / "ckpt-0000.pt").exists() and (out / "keypose" / "ckpt-0000.pt").exists()
     main(common + ["--epochs", "2"])
