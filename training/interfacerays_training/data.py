@@ -128,7 +128,8 @@ class Dataset:
 
     CHUNK = 4096
 
-    def __init__(self, data_dir: str | Path, split: str, check_values: bool = True) -> None:
+    def __init__(self, data_dir: str | Path, split: str, check_values: bool = True,
+                 verify_sha256: bool = False) -> None:
         self.dir = Path(data_dir)
         mpath = self.dir / "manifest.json"
         if not mpath.exists():
@@ -143,6 +144,8 @@ class Dataset:
         self.shard_frames: list[int] = [int(s["frames"]) for s in self.shards]
         self.runs: list[ClipRun] = []
         for i, shard in enumerate(self.shards):
+            if verify_sha256:
+                self._verify_sha256(i, shard)
             self._validate_shard(i, shard, check_values)
 
     @property
@@ -151,6 +154,18 @@ class Dataset:
 
     def shard_path(self, i: int) -> Path:
         return self.dir / self.shards[i]["file"]
+
+    def _verify_sha256(self, i: int, shard: dict) -> None:
+        """Compare the shard's bytes with the manifest hash (catches truncation and bit rot)."""
+        path = self.shard_path(i)
+        if not path.exists():
+            raise DatasetError(f"shard {shard['file']}: file not found in {self.dir}")
+        h = hashlib.sha256()
+        with open(path, "rb") as f:
+            for block in iter(lambda: f.read(1 << 24), b""):
+                h.update(block)
+        if h.hexdigest() != shard.get("sha256"):
+            raise DatasetError(f"shard {shard['file']}: sha256 {h.hexdigest()} differs from the manifest's {shard.get('sha256')}")
 
     def _validate_shard(self, i: int, shard: dict, check_values: bool) -> None:
         path = self.shard_path(i)

@@ -222,12 +222,13 @@ def main(argv: list[str] | None = None) -> None:
     # bf16 autocast 43 / 32 ms; at B=256 the two were within noise. So fp32 stays the default.
     ap.add_argument("--bf16", action="store_true", help="bf16 autocast (no measurable gain at these sizes on CPU)")
     ap.add_argument("--val-frames", type=int, default=2048, help="test-split frames for the per-epoch z=0 validation MSE (0: off)")
+    ap.add_argument("--verify-sha256", action="store_true", help="also hash every shard against the manifest")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--quiet", action="store_true", help="no progress bars")
     args = ap.parse_args(argv)
 
     t0 = time.time()
-    train = Dataset(args.data, "train")  # validates manifest and every shard before any training
+    train = Dataset(args.data, "train", verify_sha256=args.verify_sha256)  # validates manifest and every shard before any training
     print(f"validated {args.data} train: {train.num_frames} frames, {len(train.shards)} shards, "
           f"{len(train.runs)} clip runs in {time.time() - t0:.1f}s")
     args.out.mkdir(parents=True, exist_ok=True)

@@ -114,3 +114,11 @@ def test_training_refuses_a_bad_dataset_before_training(tiny_dir: Path, tmp_path
     with pytest.raises(DatasetError, match="root_vel_hist"):
         main(["--data", str(d), "--out", str(tmp_path / "run"), "--tiny", "--epochs", "1"])
     assert not (tmp_path / "run" / "iiw").exists()
+
+
+def test_sha256_mismatch_is_named(tiny_dir: Path, tmp_path: Path) -> None:
+    d = _corrupt_copy(tiny_dir, tmp_path)  # its manifest carries an empty hash
+    Dataset(d, "train")  # hashes are only checked on request
+    with pytest.raises(DatasetError, match=r"train-00000\.safetensors.*sha256"):
+        Dataset(d, "train", verify_sha256=True)
+    assert Dataset(tiny_dir, "train", verify_sha256=True).num_frames > 0
