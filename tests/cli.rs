@@ -80,6 +80,23 @@ fn point(v: &Value, i: usize) -> [f64; 3] {
     [0, 1, 2].map(|k| p[k].as_f64().unwrap())
 }
 
+/// `render` a scene (plus `extra` flags) to a small PNG at `png` and check it was written.
+fn render_ok(png: &Path, scene: &str, extra: &[&str]) {
+    let mut args = vec![
+        "render",
+        "--scene",
+        scene,
+        "--size",
+        "120",
+        "--out",
+        png.to_str().unwrap(),
+    ];
+    args.extend_from_slice(extra);
+    let o = bin(&args);
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_png(png);
+}
+
 fn assert_png(path: &Path) {
     let bytes = std::fs::read(path).expect("the picture was written");
     assert!(bytes.starts_with(b"\x89PNG\r\n\x1a\n"), "not a PNG");
@@ -188,20 +205,11 @@ fn obj_file_loads_in_rays_and_render() {
         assert!((point(&v, i)[1] - 0.45).abs() < 1e-5, "ray {i}");
         assert_eq!(ray(&v, i + 6)["label"], "ground", "ray {}", i + 6);
     }
-    let png = dir.path().join("seat.png");
-    let o = bin(&[
-        "render",
-        "--scene",
+    render_ok(
+        &dir.path().join("seat.png"),
         &obj,
-        "--pose",
-        "builtin:standing",
-        "--size",
-        "120",
-        "--out",
-        png.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    assert_png(&png);
+        &["--pose", "builtin:standing"],
+    );
 }
 
 #[test]
@@ -225,20 +233,7 @@ fn glb_file_loads_in_rays_and_render() {
     // Direction 0, y = 0.75 m: the horizontal ray grazes the top's top face at z = 0.3 or
     // beyond; y = 0.625 m passes under it.
     assert_eq!(ray(&v, 140 + 4)["label"], "null");
-    let png = dir.path().join("desk.png");
-    let o = bin(&[
-        "render",
-        "--scene",
-        &glb,
-        "--root",
-        "0,0,0",
-        "--size",
-        "120",
-        "--out",
-        png.to_str().unwrap(),
-    ]);
-    assert!(o.status.success(), "{}", stderr(&o));
-    assert_png(&png);
+    render_ok(&dir.path().join("desk.png"), &glb, &["--root", "0,0,0"]);
 }
 
 #[test]

@@ -13,7 +13,6 @@ use ::gltf::mesh::Mode;
 use ::gltf::{Accessor, Document, Gltf, Semantic};
 use glam::{Affine3A, Mat4, Vec3, Vec4};
 use serde_json::value::RawValue;
-use std::io::Read;
 use std::path::{Path, PathBuf};
 
 const FORMAT: &str = "glTF";
@@ -163,7 +162,12 @@ fn load_buffers(
                     });
                 };
                 let path = resolve_uri(file, i, uri, base)?;
-                read_limited(file, &path, &mut total, opts.limits.max_bytes)?
+                super::read_limited(
+                    format!("{file} (buffer {})", path.display()),
+                    &path,
+                    &mut total,
+                    opts.limits.max_bytes,
+                )?
             }
         };
         if data.len() < buffer.length() {
@@ -221,43 +225,6 @@ fn percent_decode(s: &str) -> Vec<u8> {
         }
     }
     out
-}
-
-fn read_limited(
-    file: &str,
-    path: &Path,
-    total: &mut u64,
-    limit: u64,
-) -> Result<Vec<u8>, SceneError> {
-    let name = format!("{file} (buffer {})", path.display());
-    let io_err = |e: std::io::Error| SceneError::Io {
-        file: name.clone(),
-        message: e.to_string(),
-    };
-    let handle = std::fs::File::open(path).map_err(io_err)?;
-    let size = handle.metadata().map_err(io_err)?.len();
-    let left = limit.saturating_sub(*total);
-    if size > left {
-        return Err(SceneError::TooLarge {
-            file: name,
-            size: total.saturating_add(size),
-            limit,
-        });
-    }
-    let mut data = Vec::with_capacity(size as usize);
-    handle
-        .take(left.saturating_add(1))
-        .read_to_end(&mut data)
-        .map_err(io_err)?;
-    if data.len() as u64 > left {
-        return Err(SceneError::TooLarge {
-            file: name,
-            size: total.saturating_add(data.len() as u64),
-            limit,
-        });
-    }
-    *total += data.len() as u64;
-    Ok(data)
 }
 
 /// The label `extras.label` asks for, if the extras are an object with that key.

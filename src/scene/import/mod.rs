@@ -217,31 +217,48 @@ pub fn load_path(path: &Path, opts: &ImportOptions) -> Result<Scene, SceneError>
             .map(|e| e.to_string_lossy().into_owned())
             .unwrap_or_default(),
     })?;
+    let bytes = read_limited(file.clone(), path, &mut 0, opts.limits.max_bytes)?;
+    let base = path.parent().unwrap_or(Path::new("."));
+    load(&file, &bytes, format, Some(base), opts)
+}
+
+/// Read `path` without going past what is left of `limit` after `total` bytes already read
+/// (checked before reading, and again while reading: the file may grow in between). `name`
+/// names it in errors; `total` grows by what was read.
+pub(super) fn read_limited(
+    name: String,
+    path: &Path,
+    total: &mut u64,
+    limit: u64,
+) -> Result<Vec<u8>, SceneError> {
     let io_err = |e: std::io::Error| SceneError::Io {
-        file: file.clone(),
+        file: name.clone(),
         message: e.to_string(),
     };
     let handle = std::fs::File::open(path).map_err(io_err)?;
     let size = handle.metadata().map_err(io_err)?.len();
-    let limit = opts.limits.max_bytes;
-    if size > limit {
-        return Err(SceneError::TooLarge { file, size, limit });
-    }
-    // The file may grow between the check and the read: never read past the limit.
-    let mut bytes = Vec::with_capacity(size as usize);
-    handle
-        .take(limit.saturating_add(1))
-        .read_to_end(&mut bytes)
-        .map_err(io_err)?;
-    if bytes.len() as u64 > limit {
+    let left = limit.saturating_sub(*total);
+    if size > left {
         return Err(SceneError::TooLarge {
-            file,
-            size: bytes.len() as u64,
+            file: name,
+            size: total.saturating_add(size),
             limit,
         });
     }
-    let base = path.parent().unwrap_or(Path::new("."));
-    load(&file, &bytes, format, Some(base), opts)
+    let mut data = Vec::with_capacity(size as usize);
+    handle
+        .take(left.saturating_add(1))
+        .read_to_end(&mut data)
+        .map_err(io_err)?;
+    if data.len() as u64 > left {
+        return Err(SceneError::TooLarge {
+            file: name,
+            size: total.saturating_add(data.len() as u64),
+            limit,
+        });
+    }
+    *total += data.len() as u64;
+    Ok(data)
 }
 
 /// Load an upload held in memory. `name` names it in errors. Nothing is read from the file
