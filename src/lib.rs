@@ -4,8 +4,10 @@
 //! The core (`skeleton`, `scene`, `sensing`) is pure and synchronous; pictures live in `render`.
 
 pub mod cli;
+pub mod infer;
 pub mod motion;
 pub mod render;
+pub mod retarget;
 pub mod scene;
 pub mod sensing;
 pub mod skeleton;

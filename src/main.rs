@@ -22,6 +22,8 @@ enum Command {
     Render(cli::render::Args),
     /// Generate the synthetic dataset: safetensors shards + manifest.json (docs/DATA.md).
     Synth(cli::synth::Args),
+    /// Retarget a clip (BVH or JSON) from its source scene onto a target scene.
+    Retarget(cli::retarget::Args),
     /// Make one synthesized clip: BVH (+ JSON, the furniture as GLB, a contact sheet).
     SynthClip(cli::synth_clip::Args),
 }
@@ -33,6 +35,7 @@ fn main() -> std::process::ExitCode {
         Command::Render(a) => cli::render::run(a),
         Command::Synth(a) => cli::synth::run(a),
         Command::SynthClip(a) => cli::synth_clip::run(a),
+        Command::Retarget(a) => cli::retarget::run(a),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

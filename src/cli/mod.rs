@@ -4,6 +4,7 @@
 pub mod pose_args;
 pub mod rays;
 pub mod render;
+pub mod retarget;
 pub mod scene_args;
 pub mod synth;
 pub mod synth_clip;

@@ -1,13 +1,8 @@
 //! `synth-clip`: make one synthesized clip and write it for a DCC tool: BVH (canonical skeleton,
 //! centimetres, opens in Blender), JSON, the furniture as GLB, and a contact sheet.
 
-use crate::synth::catalog::sample_script;
-use crate::synth::check::check;
-use crate::synth::furniture::{Layout, LayoutKind, Split};
-use crate::synth::motion::perform::perform;
-use crate::synth::script::bind;
+use crate::synth::furniture::{LayoutKind, Split};
 use anyhow::{Context, bail};
-use rand::SeedableRng;
 use std::path::{Path, PathBuf};
 
 #[derive(Debug, clap::Args)]
@@ -50,26 +45,15 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         Split::Train
     };
     // The first attempt that passes the plausibility checks, as the dataset writer does.
-    let mut last = String::new();
-    for attempt in 0..crate::synth::dataset::MAX_ATTEMPTS as u64 {
-        let mut rng =
-            rand_chacha::ChaCha8Rng::seed_from_u64(a.seed.wrapping_mul(1000).wrapping_add(attempt));
-        let layout = Layout::sample(kind, split, &mut rng);
-        let scene = layout.scene()?;
-        let script = sample_script(kind, split, &mut rng);
-        let bound = match bind(&script, &layout, &scene) {
-            Ok(b) => b,
-            Err(e) => {
-                last = e.to_string();
-                continue;
-            }
-        };
-        let clip = perform(&bound.plan);
-        let (report, _) = check(&clip, &scene);
-        if let Some(f) = report.failures().first() {
-            last = f.clone();
-            continue;
-        }
+    let sampled =
+        crate::synth::sample::sample_clip(kind, split, a.seed).map_err(anyhow::Error::msg)?;
+    let (layout, scene, clip, report) = (
+        &sampled.layout,
+        &sampled.scene,
+        &sampled.clip,
+        &sampled.report,
+    );
+    {
         let mut bvh = Vec::new();
         crate::motion::bvh::write_canonical(
             &clip.skeleton,
@@ -88,9 +72,8 @@ pub fn run(a: Args) -> anyhow::Result<()> {
             write_atomic(p, &crate::scene::export::to_glb_bytes(&layout.meshes)?)?;
         }
         if let Some(p) = &a.sheet {
-            let frames = crate::synth::preview::spread(&clip, 6);
-            let cells =
-                crate::synth::preview::clip_cells(&clip, &scene, &frames, 300, kind.name())?;
+            let frames = crate::synth::preview::spread(clip, 6);
+            let cells = crate::synth::preview::clip_cells(clip, scene, &frames, 300, kind.name())?;
             write_atomic(p, &crate::synth::preview::sheet_png(&[cells], 3)?)?;
         }
         println!(
@@ -99,17 +82,11 @@ pub fn run(a: Args) -> anyhow::Result<()> {
             clip.len(),
             clip.fps,
             clip.skeleton.height,
-            bound.activities,
+            sampled.activities,
             report.max_penetration,
             report.foot_sliding,
             100.0 * report.contact_agreement
         );
-        return Ok(());
     }
-    bail!(
-        "no plausible {} clip for seed {} in {} attempts (last: {last})",
-        a.kind,
-        a.seed,
-        crate::synth::dataset::MAX_ATTEMPTS
-    )
+    Ok(())
 }

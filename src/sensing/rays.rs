@@ -11,7 +11,7 @@
 use super::root::Root;
 use crate::scene::{Label, Scene};
 use glam::Vec3;
-use serde::Serialize;
+use serde::{Deserialize, Serialize};
 use std::sync::LazyLock;
 
 /// Version of the feature layout shared with datasets and ONNX metadata. Bump on any change to
@@ -39,7 +39,7 @@ pub const VERTICAL_START_Y: f32 = 100.0;
 pub const MISS_POINT: Vec3 = Vec3::splat(10.0);
 
 /// The ray pattern's parameters, as written into dataset manifests and ONNX metadata.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RayPatternParams {
     pub layout_version: u32,
     pub directions: usize,

@@ -6,6 +6,9 @@ use glam::{Quat, Vec3};
 use serde::{Deserialize, Serialize};
 use std::f32::consts::{PI, TAU};
 
+/// Root velocities kept in the history h (paper §3.2: the past 10 frames).
+pub const VELOCITY_HISTORY: usize = 10;
+
 /// Ground position and heading. Yaw 0 faces world +Z; positive yaw turns +Z toward +X.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Root {

@@ -3,6 +3,7 @@
 //! pose (C_k), pulls the hands to their targets (C_h) and stays near the previous pose (C_r).
 //! Pure and synchronous; the solver owns its buffers and allocates nothing per call.
 
+pub mod hands;
 pub mod linalg;
 mod lm;
 

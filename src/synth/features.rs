@@ -12,8 +12,7 @@ use crate::sensing::voxel::{VOXEL_LEN, Voxel};
 use crate::skeleton::EFFECTOR_COUNT;
 use crate::synth::motion::perform::Clip;
 
-/// Root velocities kept in the history h (paper §3.2: the past 10 frames).
-pub const VELOCITY_HISTORY: usize = 10;
+pub use crate::sensing::root::VELOCITY_HISTORY;
 
 /// Every stored tensor of one frame, flat and row-major.
 #[derive(Clone, Debug)]

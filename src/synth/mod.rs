@@ -9,4 +9,5 @@ pub mod furniture;
 pub mod motion;
 pub mod pairs;
 pub mod preview;
+pub mod sample;
 pub mod script;

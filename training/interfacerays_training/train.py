@@ -28,7 +28,10 @@ from tqdm import tqdm
 
 from . import N_KEY_JOINTS
 from .data import Dataset, DatasetError, build_features, compute_stats, manifest_sha256, reframe_prev_key_pose
-from .models import KINDS, VARIANTS, Decoder, Generator, ModelConfig, uses_iiw
+from .models import BETA, KINDS, VARIANTS, Decoder, Generator, ModelConfig, uses_iiw
+
+
+LOG_EVERY = 50  # steps per point of the loss history kept in checkpoints (loss curves)
 
 
 def latest_checkpoint(d: Path) -> Path | None:
@@ -47,6 +50,13 @@ def load_generator(path: Path) -> Generator:
 def ss_probability(epoch: int, epochs: int, p_max: float) -> float:
     """Scheduled-sampling probability: 0 in the first epoch, rising linearly to p_max."""
     return 0.0 if epochs <= 1 else p_max * epoch / (epochs - 1)
+
+
+def kl_beta(step: int, warmup: int) -> float:
+    """KL weight: linear warm-up from 0 to β = 0.1 over `warmup` steps, then constant. Without it
+    the IIW cVAE's posterior collapsed onto the prior within the first epoch (KL ~ 0 from step
+    ~300 on the tiny set), leaving z unused."""
+    return BETA if warmup <= 0 else BETA * min(1.0, step / warmup)
 
 
 def _autocast(enabled: bool) -> contextlib.AbstractContextManager:
@@ -108,13 +118,14 @@ def load_validation(data: Path, frames: int) -> dict[str, torch.Tensor] | None:
 def train_one(kind: str, args: argparse.Namespace, stats: dict, train: Dataset, out: Path,
               iiw_dec: Decoder | None = None, val: dict[str, torch.Tensor] | None = None) -> Path:
     """Train one generator to `args.epochs` epochs (resuming), return the last checkpoint path."""
-    cfg = ModelConfig.tiny(kind, args.variant) if args.tiny else ModelConfig(kind=kind, variant=args.variant)
+    cfg = ModelConfig.tiny(kind, args.variant) if args.tiny else ModelConfig.serving(kind, args.variant)
     d = out / kind
     d.mkdir(parents=True, exist_ok=True)
     gen = Generator(cfg)
     gen.decoder.set_stats(stats)
     opt = torch.optim.Adam(gen.parameters(), lr=args.lr, fused=False)
     start = 0
+    history: list[tuple[int, float, float, float]] = []  # (step, loss, rec, kl) means per LOG_EVERY steps
     last = latest_checkpoint(d)
     if last is not None:
         ck = torch.load(last, map_location="cpu", weights_only=False)
@@ -125,8 +136,11 @@ def train_one(kind: str, args: argparse.Namespace, stats: dict, train: Dataset, 
         gen.load_state_dict(ck["model"])
         opt.load_state_dict(ck["optim"])
         start = ck["epoch"] + 1
+        history = list(ck.get("history", []))
         print(f"[{kind}] resuming from {last} (epoch {start})")
     window = args.window if kind == "keypose" else 1
+    t_start = time.time()
+    prior_seconds = float(ck.get("seconds", 0.0)) if last is not None else 0.0
     rng = random.Random(args.seed)
     torch.manual_seed(args.seed)
     path = last
@@ -143,6 +157,8 @@ def train_one(kind: str, args: argparse.Namespace, stats: dict, train: Dataset, 
         bar = tqdm(total=len(all_windows) // args.batch if args.max_steps is None else args.max_steps,
                    desc=f"{kind} epoch {epoch + 1}/{args.epochs} p_ss={p_ss:.2f}", unit="step", mininterval=2.0, disable=args.quiet)
         steps = 0
+        steps_per_epoch = bar.total or 1
+        window_sum = [0.0, 0.0, 0.0]
         for si, fr in train.iter_shards(order=order):
             feats = build_features(fr)
             starts = by_shard.get(si, [])
@@ -151,12 +167,17 @@ def train_one(kind: str, args: argparse.Namespace, stats: dict, train: Dataset, 
                 if args.max_steps is not None and steps >= args.max_steps:
                     break
                 rows = torch.tensor(starts[b0:b0 + args.batch])
-                loss, rec, kl = _step(gen, opt, feats, rows, window, p_ss, iiw_dec, args.bf16)
+                beta = kl_beta(epoch * steps_per_epoch + steps, args.kl_warmup)
+                loss, rec, kl = _step(gen, opt, feats, rows, window, p_ss, iiw_dec, args.bf16, beta)
                 steps += 1
                 totals["loss"] += loss
                 totals["rec"] += rec
                 totals["kl"] += kl
                 totals["n"] += 1
+                window_sum = [a + b for a, b in zip(window_sum, (loss, rec, kl))]
+                if steps % LOG_EVERY == 0:
+                    history.append((epoch * steps_per_epoch + steps, *(v / LOG_EVERY for v in window_sum)))
+                    window_sum = [0.0, 0.0, 0.0]
                 bar.update(1)
                 bar.set_postfix(loss=f"{loss:.4f}", rec=f"{rec:.4f}", kl=f"{kl:.3f}")
         bar.close()
@@ -167,7 +188,7 @@ def train_one(kind: str, args: argparse.Namespace, stats: dict, train: Dataset, 
                     "epoch": epoch, "variant": args.variant, "data_sha256": manifest_sha256(args.data),
                     "ray_pattern": train.manifest["ray_pattern"],
                     "mean_loss": totals["loss"] / n, "mean_rec": totals["rec"] / n, "mean_kl": totals["kl"] / n,
-                    "val_mse": val_mse},
+                    "val_mse": val_mse, "history": history, "seconds": time.time() - t_start + prior_seconds},
                    path)
         print(f"[{kind}] epoch {epoch + 1}: loss {totals['loss'] / n:.5f} rec {totals['rec'] / n:.5f} "
               f"kl {totals['kl'] / n:.4f} val(z=0) {'-' if val_mse is None else f'{val_mse:.5f}'} -> {path}")
@@ -177,7 +198,8 @@ def train_one(kind: str, args: argparse.Namespace, stats: dict, train: Dataset, 
 
 
 def _step(gen: Generator, opt: torch.optim.Optimizer, feats: dict[str, torch.Tensor], rows: torch.Tensor,
-          window: int, p_ss: float, iiw_dec: Decoder | None, bf16: bool) -> tuple[float, float, float]:
+          window: int, p_ss: float, iiw_dec: Decoder | None, bf16: bool,
+          beta: float = BETA) -> tuple[float, float, float]:
     """One optimiser step over a batch of `window`-frame subsequences starting at `rows`."""
     opt.zero_grad(set_to_none=True)
     total = rec = kl = 0.0
@@ -192,7 +214,7 @@ def _step(gen: Generator, opt: torch.optim.Optimizer, feats: dict[str, torch.Ten
         if gen.cfg.kind == "keypose" and uses_iiw(gen.cfg.variant):
             raw["iiw"] = iiw_for(iiw_dec, raw) if iiw_dec is not None else raw["iiw"]
         with _autocast(bf16):
-            parts = gen.loss(raw)
+            parts = gen.loss(raw, beta)
         prev_pred = parts.pred.detach().float()
         loss_sum = parts.total if loss_sum is None else loss_sum + parts.total
         total += float(parts.total.detach())
@@ -223,10 +245,16 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--bf16", action="store_true", help="bf16 autocast (no measurable gain at these sizes on CPU)")
     ap.add_argument("--val-frames", type=int, default=2048, help="test-split frames for the per-epoch z=0 validation MSE (0: off)")
     ap.add_argument("--verify-sha256", action="store_true", help="also hash every shard against the manifest")
+    ap.add_argument("--kl-warmup", type=int, default=2000, help="steps over which β rises linearly from 0 to 0.1")
+    ap.add_argument("--threads", type=int, default=None, help="torch intra-op threads (default: all cores)")
+    ap.add_argument("--export", type=Path, default=None,
+                    help="after training, write the decoders here as iiw.onnx / keypose.onnx (e.g. assets/models)")
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--quiet", action="store_true", help="no progress bars")
     args = ap.parse_args(argv)
 
+    if args.threads:
+        torch.set_num_threads(args.threads)
     t0 = time.time()
     train = Dataset(args.data, "train", verify_sha256=args.verify_sha256)  # validates manifest and every shard before any training
     print(f"validated {args.data} train: {train.num_frames} frames, {len(train.shards)} shards, "
@@ -259,6 +287,16 @@ def main(argv: list[str] | None = None) -> None:
             for p in iiw_dec.parameters():
                 p.requires_grad_(False)
         train_one("keypose", args, stats, train, args.out, iiw_dec if uses_iiw(args.variant) else None, val=val)
+    if args.export is not None:
+        from .export import export_checkpoint, latency_ms, parity
+
+        for kind in KINDS:
+            ck = latest_checkpoint(args.out / kind)
+            if ck is None:
+                continue
+            dec, path = export_checkpoint(ck, args.export / f"{kind}.onnx")
+            print(f"exported {path}: {path.stat().st_size / 1e6:.2f} MB, parity {parity(dec, path):.2e}, "
+                  f"latency b=1 1 thread {latency_ms(dec, path):.3f} ms")
 
 
 if __name__ == "__main__":

@@ -1,0 +1,247 @@
+//! `retarget`: move a clip recorded against one scene onto another (DESIGN §1), offline.
+//! BVH (any mapped rig) or our JSON clip in; BVH on the canonical skeleton (and JSON) out;
+//! optional renders of source | retargeted frames. Nothing is written unless every frame
+//! retargets.
+
+use super::scene_args::SceneArgs;
+use crate::infer::{Backend, Generator, Models};
+use crate::motion::bvh::{self, BvhImport};
+use crate::motion::clip::MotionClip;
+use crate::render::{self, Frame, RenderOptions};
+use crate::retarget::{LabelRules, SessionConfig, StepOutput, retarget_clip};
+use crate::scene::Scene;
+use crate::sensing::contact::ContactLabels;
+use crate::sensing::iiw::Iiw;
+use crate::sensing::rays::InterFaceRays;
+use crate::skeleton::{GlobalPose, Pose, Skeleton};
+use anyhow::{Context, bail};
+use std::collections::HashMap;
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// Source motion: a .bvh file (Mixamo, CMU, Unreal/Unity exports, our own) or a .json clip
+    /// (docs/SENSING.md pose format, canonical skeleton).
+    #[arg(long)]
+    pub source_clip: PathBuf,
+    /// Scene the source was performed in (.glb/.gltf/.obj or builtin:NAME).
+    #[arg(long)]
+    pub source_scene: String,
+    /// Scene to retarget onto.
+    #[arg(long)]
+    pub target_scene: String,
+    /// Output BVH (canonical skeleton, centimetres).
+    #[arg(long)]
+    pub out: PathBuf,
+    /// Also write the result as a JSON clip.
+    #[arg(long)]
+    pub json: Option<PathBuf>,
+    /// Write PNG renders (source | retargeted) of every --render-every-th frame here.
+    #[arg(long)]
+    pub render: Option<PathBuf>,
+    #[arg(long, default_value_t = 30)]
+    pub render_every: usize,
+    /// Label rules FROM=TO, comma separated or repeated: desk=board, chair=null, …
+    #[arg(long = "map", value_name = "FROM=TO")]
+    pub map: Vec<String>,
+    /// Source joint name → canonical joint name overrides, e.g. `pelvis=Hips`.
+    #[arg(long = "joint", value_name = "SRC=CANONICAL")]
+    pub joints: Vec<String>,
+    /// Model directory (iiw.onnx + keypose.onnx).
+    #[arg(long, default_value = "assets/models", env = "IR_MODELS")]
+    pub models: PathBuf,
+    /// Inference backend: tract (built in) or onnxruntime (native, see --ort-dylib).
+    #[arg(long, default_value = "tract", env = "IR_BACKEND")]
+    pub backend: String,
+    /// libonnxruntime.so for --backend onnxruntime (else ORT_DYLIB_PATH).
+    #[arg(long, env = "ORT_DYLIB_PATH")]
+    pub ort_dylib: Option<PathBuf>,
+    /// BVH length unit: cm (Mixamo, ours), m, or fit (scale the bind pose to --height).
+    #[arg(long, default_value = "cm")]
+    pub bvh_unit: String,
+    /// The BVH file is Z up.
+    #[arg(long)]
+    pub bvh_z_up: bool,
+    /// Character height in metres (default: measured from the clip's bind pose).
+    #[arg(long)]
+    pub height: Option<f32>,
+    /// Sample z from this seed instead of z = 0.
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// No progress bar.
+    #[arg(long)]
+    pub quiet: bool,
+}
+
+/// The source clip as canonical poses, its fps and character height.
+fn read_clip(a: &Args) -> anyhow::Result<(Vec<Pose>, f32, f32)> {
+    let path = &a.source_clip;
+    let text = std::fs::read_to_string(path).with_context(|| path.display().to_string())?;
+    let is_json = path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("json"));
+    if is_json {
+        let clip = crate::motion::json::read(&text).with_context(|| path.display().to_string())?;
+        return Ok((clip.poses, clip.fps, clip.skeleton.height));
+    }
+    let name = path.display().to_string();
+    let file = bvh::parse(&name, &text)?;
+    let import = match a.bvh_unit.as_str() {
+        "cm" => BvhImport {
+            scale: 0.01,
+            z_up: a.bvh_z_up,
+        },
+        "m" => BvhImport {
+            scale: 1.0,
+            z_up: a.bvh_z_up,
+        },
+        "fit" => BvhImport::fit_height(&file, a.height.unwrap_or(1.8), a.bvh_z_up),
+        u => bail!("--bvh-unit: '{u}' is not cm, m or fit"),
+    };
+    let clip = MotionClip::from_bvh(&file, &import);
+    let overrides = parse_pairs(&a.joints, "--joint")?;
+    let map = clip
+        .joint_map(&overrides)
+        .map_err(|e| anyhow::anyhow!("{name}: {e}"))?;
+    let poses = clip.to_canonical_poses(&map);
+    let height = file.bind_height(a.bvh_z_up) * import.scale;
+    Ok((poses, file.fps(), height))
+}
+
+fn parse_pairs(items: &[String], flag: &str) -> anyhow::Result<HashMap<String, String>> {
+    items
+        .iter()
+        .map(|s| {
+            s.split_once('=')
+                .map(|(a, b)| (a.trim().to_string(), b.trim().to_string()))
+                .with_context(|| format!("{flag} {s}: expected SRC=CANONICAL"))
+        })
+        .collect()
+}
+
+fn write_atomic(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
+    let tmp = path.with_extension("partial");
+    std::fs::write(&tmp, bytes).with_context(|| tmp.display().to_string())?;
+    std::fs::rename(&tmp, path).with_context(|| path.display().to_string())
+}
+
+pub fn run(a: Args) -> anyhow::Result<()> {
+    let (poses, fps, measured) = read_clip(&a)?;
+    let height = a.height.unwrap_or(if (1.0..=2.5).contains(&measured) {
+        measured
+    } else {
+        1.8
+    });
+    let source = Arc::new(SceneArgs::new(a.source_scene.clone()).load()?);
+    let target = Arc::new(SceneArgs::new(a.target_scene.clone()).load()?);
+    let backend = Backend::parse(&a.backend, a.ort_dylib.clone(), 1)?;
+    let models = Models::load(&a.models, &backend)?;
+    let mut cfg = SessionConfig::new(source.clone(), target.clone());
+    cfg.height = height;
+    cfg.fps = fps;
+    cfg.seed = a.seed;
+    cfg.rules = LabelRules::parse(&a.map.join(","))?;
+    let bar = (!a.quiet).then(|| {
+        indicatif::ProgressBar::new(poses.len() as u64).with_style(
+            indicatif::ProgressStyle::with_template(
+                "{bar:40} {pos}/{len} frames {per_sec} eta {eta}",
+            )
+            .expect("valid template"),
+        )
+    });
+    let out = retarget_clip(cfg, &poses, &models, |done, _| {
+        if let Some(b) = &bar {
+            b.set_position(done as u64);
+        }
+    })
+    .with_context(|| a.source_clip.display().to_string())?;
+    if let Some(b) = bar {
+        b.finish_and_clear();
+    }
+    let skeleton = Skeleton::new(height);
+    let result: Vec<Pose> = out.iter().map(|o| o.pose).collect();
+    let mut bvh_bytes = Vec::new();
+    bvh::write_canonical(&skeleton, fps, &result, &mut bvh_bytes, 100.0)?;
+    let mut json_bytes = Vec::new();
+    if a.json.is_some() {
+        crate::motion::json::write(&skeleton, fps, &result, &mut json_bytes)?;
+    }
+    let renders = match &a.render {
+        Some(_) => render_frames(&source, &target, &skeleton, &poses, &out, a.render_every)?,
+        None => Vec::new(),
+    };
+    write_atomic(&a.out, &bvh_bytes)?;
+    if let Some(p) = &a.json {
+        write_atomic(p, &json_bytes)?;
+    }
+    if let Some(dir) = &a.render {
+        std::fs::create_dir_all(dir).with_context(|| dir.display().to_string())?;
+        for (i, png) in renders {
+            write_atomic(&dir.join(format!("frame-{i:05}.png")), &png)?;
+        }
+    }
+    let (sens, inf, sol) = out.iter().fold((0.0, 0.0, 0.0), |acc, o| {
+        (
+            acc.0 + o.timings.sensing.as_secs_f64(),
+            acc.1 + o.timings.inference.as_secs_f64(),
+            acc.2 + o.timings.solve.as_secs_f64(),
+        )
+    });
+    let n = out.len() as f64 / 1000.0;
+    println!(
+        "{}: {} frames at {fps} FPS onto {} ({} backend, variant {}); per frame: sensing {:.2} ms, inference {:.2} ms, solve {:.2} ms",
+        a.out.display(),
+        out.len(),
+        a.target_scene,
+        models.info().backend,
+        models.info().variant,
+        sens / n,
+        inf / n,
+        sol / n
+    );
+    Ok(())
+}
+
+/// Source (left) and retargeted (right) views of every `every`-th frame, rays coloured by the
+/// IIW each pose measures in its own scene.
+fn render_frames(
+    source: &Scene,
+    target: &Scene,
+    skeleton: &Skeleton,
+    poses: &[Pose],
+    out: &[StepOutput],
+    every: usize,
+) -> anyhow::Result<Vec<(usize, Vec<u8>)>> {
+    let h = skeleton.height;
+    let opts = RenderOptions {
+        extent: render::Extent::Fixed { side: 3.2 },
+        ..RenderOptions::square(360)
+    };
+    let mut pngs = Vec::new();
+    for i in (0..out.len()).step_by(every.max(1)) {
+        let cell = |scene: &Scene, g: &GlobalPose, title: String| {
+            let root = crate::sensing::root::Root::from_pose(g);
+            let rays = InterFaceRays::sense(scene, &root);
+            let contacts = ContactLabels::sense(scene, g, h);
+            let iiw = Iiw::sense(&rays, g, &root, &contacts, h);
+            render::pixmap(
+                &Frame {
+                    pose: Some(g),
+                    height: h,
+                    root: Some(root),
+                    rays: Some(&rays),
+                    iiw: Some(&iiw),
+                    contacts: Some(&contacts),
+                    title: Some(title),
+                    ..Frame::new(scene)
+                },
+                &opts,
+            )
+        };
+        let src = cell(source, &skeleton.forward(&poses[i]), format!("source f{i}"))?;
+        let tar = cell(target, &out[i].global, format!("retargeted f{i}"))?;
+        pngs.push((i, render::sheet::tile_png(&[src, tar], 2)?));
+    }
+    Ok(pngs)
+}

@@ -1,0 +1,220 @@
+//! Inference: the shipped ONNX decoders behind one batch API (DESIGN §1, §3).
+//!
+//! `retarget::Session` fills a [`Condition`] per frame from `sensing`; a [`Generator`] turns a
+//! batch of them (rows from many sessions) into Ê^IIW and p̂^key. The only implementation that
+//! ships is [`Models`] (ONNX via `ort`, tract or native ONNX Runtime); the trait exists so the
+//! server can batch across sessions and tests can count calls. Blocking: run it on a dedicated
+//! thread pool, never on an async runtime thread.
+
+pub mod metadata;
+pub mod onnx;
+
+pub use metadata::DecoderMeta;
+pub use onnx::{Backend, Decoder, Input};
+
+use crate::scene::label::LABEL_COUNT;
+use crate::sensing::keypose::KEY_POSE_LEN;
+use crate::skeleton::EFFECTOR_COUNT;
+use std::path::{Path, PathBuf};
+
+/// Root velocities in the history h (paper §3.2), × (dx, dz, dyaw).
+pub const ROOT_VEL_LEN: usize = crate::sensing::root::VELOCITY_HISTORY * 3;
+
+#[derive(Debug, thiserror::Error)]
+pub enum InferError {
+    #[error("model directory {dir}: {msg}")]
+    Models { dir: String, msg: String },
+    #[error("model {file}: {msg}")]
+    Model { file: String, msg: String },
+    #[error("model {file}: {msg}")]
+    Run { file: String, msg: String },
+    #[error("inference backend: {0}")]
+    Backend(String),
+}
+
+/// Raw inputs of one frame, exactly the decoders' ONNX inputs (flat, row-major, raw units: the
+/// normalisation is inside the graphs).
+#[derive(Clone, Debug)]
+pub struct Condition {
+    /// E^pos, 540 × 3, root frame.
+    pub ray_pos: Vec<f32>,
+    /// E^label one-hot, 540 × 6.
+    pub ray_label_onehot: Vec<f32>,
+    /// Baseline sensors, filled only when the loaded variant reads them (else empty).
+    pub voxel: Vec<f32>,
+    pub cylinder: Vec<f32>,
+    pub contact_body: [f32; EFFECTOR_COUNT],
+    pub contact_furniture_onehot: [f32; EFFECTOR_COUNT * LABEL_COUNT],
+    /// The previous generated key pose, seen from this frame's root.
+    pub prev_key_pose: [f32; KEY_POSE_LEN],
+    pub root_vel_hist: [f32; ROOT_VEL_LEN],
+    /// Latents; empty means z = 0 (the deterministic default).
+    pub z_iiw: Vec<f32>,
+    pub z_key: Vec<f32>,
+}
+
+impl Default for Condition {
+    fn default() -> Self {
+        Condition {
+            ray_pos: Vec::new(),
+            ray_label_onehot: Vec::new(),
+            voxel: Vec::new(),
+            cylinder: Vec::new(),
+            contact_body: [0.0; EFFECTOR_COUNT],
+            contact_furniture_onehot: [0.0; EFFECTOR_COUNT * LABEL_COUNT],
+            prev_key_pose: [0.0; KEY_POSE_LEN],
+            root_vel_hist: [0.0; ROOT_VEL_LEN],
+            z_iiw: Vec::new(),
+            z_key: Vec::new(),
+        }
+    }
+}
+
+/// What the generators produce for one row.
+#[derive(Clone, Debug)]
+pub struct Generated {
+    /// Ê^IIW, 540 × 6 in [0, 1]; empty for variants without an IIW generator.
+    pub iiw: Vec<f32>,
+    /// p̂^key, 15 × 9 in the root frame.
+    pub key_pose: [f32; KEY_POSE_LEN],
+}
+
+impl Default for Generated {
+    fn default() -> Self {
+        Generated {
+            iiw: Vec::new(),
+            key_pose: [0.0; KEY_POSE_LEN],
+        }
+    }
+}
+
+/// What a loaded model set is (for `/v1/info`, logs, and what Session must compute).
+#[derive(Clone, Debug)]
+pub struct ModelInfo {
+    pub dir: PathBuf,
+    pub variant: String,
+    pub backend: &'static str,
+    pub iiw: Option<DecoderMeta>,
+    pub key_pose: DecoderMeta,
+    /// Inputs the key-pose decoder (and IIW decoder, if any) read: Session skips the rest.
+    pub needs_rays: bool,
+    pub needs_voxel: bool,
+    pub needs_cylinder: bool,
+    pub iiw_latent: usize,
+    pub key_latent: usize,
+}
+
+/// Batch API over rows from any number of sessions. Blocking.
+pub trait Generator: Send + Sync {
+    fn info(&self) -> &ModelInfo;
+    /// `out` is resized to `rows.len()`; row i answers `rows[i]`.
+    fn generate(&self, rows: &[&Condition], out: &mut Vec<Generated>) -> Result<(), InferError>;
+}
+
+/// The shipped decoders of one variant: `iiw.onnx` (absent for Ours-IL and the sensor baselines)
+/// and `keypose.onnx` in one directory.
+pub struct Models {
+    info: ModelInfo,
+    iiw: Option<Decoder>,
+    key_pose: Decoder,
+}
+
+pub const IIW_FILE: &str = "iiw.onnx";
+pub const KEY_POSE_FILE: &str = "keypose.onnx";
+
+impl Models {
+    pub fn load(dir: &Path, backend: &Backend) -> Result<Models, InferError> {
+        let d = dir.display().to_string();
+        if !dir.is_dir() {
+            return Err(InferError::Models {
+                dir: d,
+                msg: "is not a directory".into(),
+            });
+        }
+        let kp_path = dir.join(KEY_POSE_FILE);
+        if !kp_path.is_file() {
+            return Err(InferError::Models {
+                dir: d,
+                msg: format!("has no {KEY_POSE_FILE}"),
+            });
+        }
+        let key_pose = Decoder::load(&kp_path, backend, "keypose")?;
+        let wants_iiw = key_pose.needs(Input::Iiw);
+        let iiw_path = dir.join(IIW_FILE);
+        let iiw = match (wants_iiw, iiw_path.is_file()) {
+            (true, true) => Some(Decoder::load(&iiw_path, backend, "iiw")?),
+            (true, false) => {
+                return Err(InferError::Models {
+                    dir: d,
+                    msg: format!("{KEY_POSE_FILE} takes Ê^IIW but there is no {IIW_FILE}"),
+                });
+            }
+            (false, _) => None,
+        };
+        if let Some(i) = &iiw
+            && i.meta.variant != key_pose.meta.variant
+        {
+            return Err(InferError::Models {
+                dir: d,
+                msg: format!(
+                    "{IIW_FILE} is variant {} but {KEY_POSE_FILE} is variant {}",
+                    i.meta.variant, key_pose.meta.variant
+                ),
+            });
+        }
+        let all = || iiw.iter().chain(std::iter::once(&key_pose));
+        let info = ModelInfo {
+            dir: dir.to_path_buf(),
+            variant: key_pose.meta.variant.clone(),
+            backend: backend.name(),
+            iiw: iiw.as_ref().map(|i| i.meta.clone()),
+            key_pose: key_pose.meta.clone(),
+            needs_rays: all().any(|m| m.needs(Input::RayPos) || m.needs(Input::RayLabel)),
+            needs_voxel: all().any(|m| m.needs(Input::Voxel)),
+            needs_cylinder: all().any(|m| m.needs(Input::Cylinder)),
+            iiw_latent: iiw.as_ref().map_or(0, |i| i.meta.latent_dim),
+            key_latent: key_pose.meta.latent_dim,
+        };
+        Ok(Models {
+            info,
+            iiw,
+            key_pose,
+        })
+    }
+
+    pub fn iiw_decoder(&self) -> Option<&Decoder> {
+        self.iiw.as_ref()
+    }
+
+    pub fn key_pose_decoder(&self) -> &Decoder {
+        &self.key_pose
+    }
+}
+
+impl Generator for Models {
+    fn info(&self) -> &ModelInfo {
+        &self.info
+    }
+
+    fn generate(&self, rows: &[&Condition], out: &mut Vec<Generated>) -> Result<(), InferError> {
+        out.resize_with(rows.len(), Generated::default);
+        let mut flat = Vec::new();
+        if let Some(iiw) = &self.iiw {
+            iiw.run(rows, &[], |c| &c.z_iiw, &mut flat)?;
+            for (g, chunk) in out.iter_mut().zip(flat.chunks_exact(iiw.output_len)) {
+                g.iiw.clear();
+                g.iiw.extend_from_slice(chunk);
+            }
+        } else {
+            out.iter_mut().for_each(|g| g.iiw.clear());
+        }
+        let iiw_rows: Vec<&[f32]> = out.iter().map(|g| g.iiw.as_slice()).collect();
+        let mut kp = Vec::new();
+        self.key_pose.run(rows, &iiw_rows, |c| &c.z_key, &mut kp)?;
+        drop(iiw_rows);
+        for (g, chunk) in out.iter_mut().zip(kp.chunks_exact(KEY_POSE_LEN)) {
+            g.key_pose.copy_from_slice(chunk);
+        }
+        Ok(())
+    }
+}

@@ -1,0 +1,353 @@
+//! One ONNX decoder behind `ort`, on either backend: the pure-Rust tract backend (default, builds
+//! anywhere) or a native ONNX Runtime loaded at run time. The backend is process-global (ort keeps
+//! one API table per process), so it is chosen once, at start-up.
+
+use super::metadata::DecoderMeta;
+use super::{Condition, InferError};
+use crate::scene::label::LABEL_COUNT;
+use crate::sensing::cylinder::CYLINDER_LEN;
+use crate::sensing::keypose::KEY_POSE_LEN;
+use crate::sensing::rays::RAY_COUNT;
+use crate::sensing::voxel::VOXEL_LEN;
+use crate::skeleton::EFFECTOR_COUNT;
+use ort::session::Session;
+use ort::session::builder::GraphOptimizationLevel;
+use ort::value::TensorRef;
+use std::path::{Path, PathBuf};
+use std::sync::{Mutex, OnceLock};
+
+/// Which ONNX implementation runs the decoders.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Backend {
+    /// tract, compiled in (the embedded default).
+    Tract,
+    /// Native ONNX Runtime (1.31), loaded from `dylib` or else `ORT_DYLIB_PATH`.
+    OnnxRuntime {
+        dylib: Option<PathBuf>,
+        /// Intra-op threads per session (1 is best on a busy box: batching gives the throughput).
+        threads: usize,
+    },
+}
+
+impl Backend {
+    pub fn name(&self) -> &'static str {
+        match self {
+            Backend::Tract => "tract",
+            Backend::OnnxRuntime { .. } => "onnxruntime",
+        }
+    }
+
+    /// `tract` or `onnxruntime` (`ort` also accepted), as on the command line.
+    pub fn parse(
+        name: &str,
+        dylib: Option<PathBuf>,
+        threads: usize,
+    ) -> Result<Backend, InferError> {
+        match name {
+            "tract" => Ok(Backend::Tract),
+            "onnxruntime" | "ort" => Ok(Backend::OnnxRuntime { dylib, threads }),
+            other => Err(InferError::Backend(format!(
+                "unknown backend `{other}` (expected `tract` or `onnxruntime`)"
+            ))),
+        }
+    }
+}
+
+/// The backend this process committed to (name), or the error of the one attempt.
+static INIT: OnceLock<Result<&'static str, String>> = OnceLock::new();
+static ENV: OnceLock<ort::environment::Environment> = OnceLock::new();
+
+/// Select the backend for this process. Idempotent for the same backend; a different one later is
+/// an error (ort's API table cannot be swapped).
+pub fn init(backend: &Backend) -> Result<(), InferError> {
+    let got = INIT.get_or_init(|| init_once(backend).map(|()| backend.name()));
+    match got {
+        Ok(name) if *name == backend.name() => Ok(()),
+        Ok(name) => Err(InferError::Backend(format!(
+            "this process already runs the {name} backend; {} cannot be loaded beside it",
+            backend.name()
+        ))),
+        Err(e) => Err(InferError::Backend(e.clone())),
+    }
+}
+
+fn init_once(backend: &Backend) -> Result<(), String> {
+    match backend {
+        Backend::Tract => {
+            ort::set_api(ort_tract::api());
+            let env = ort::init()
+                .with_name("interfacerays")
+                .build()
+                .map_err(|e| format!("tract environment: {e}"))?;
+            let _ = ENV.set(env);
+            Ok(())
+        }
+        Backend::OnnxRuntime { dylib, .. } => {
+            let path = match dylib {
+                Some(p) => p.clone(),
+                None => std::env::var_os("ORT_DYLIB_PATH").map(PathBuf::from).ok_or(
+                    "the onnxruntime backend needs --ort-dylib or ORT_DYLIB_PATH (the PyPI wheel \
+                     onnxruntime==1.31.1 ships onnxruntime/capi/libonnxruntime.so.1.31.1)",
+                )?,
+            };
+            if !path.is_file() {
+                return Err(format!(
+                    "ONNX Runtime library {} does not exist",
+                    path.display()
+                ));
+            }
+            let env = ort::init_from(&path)
+                .map_err(|e| format!("cannot load ONNX Runtime from {}: {e}", path.display()))?
+                .with_name("interfacerays")
+                .build()
+                .map_err(|e| format!("ONNX Runtime environment: {e}"))?;
+            let _ = ENV.set(env);
+            Ok(())
+        }
+    }
+}
+
+/// A decoder input, by the name the training package exports (`ModelConfig.input_names`).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Input {
+    RayPos,
+    RayLabel,
+    Voxel,
+    Cylinder,
+    ContactBody,
+    ContactFurniture,
+    PrevKeyPose,
+    RootVelHist,
+    Iiw,
+    Z,
+}
+
+impl Input {
+    pub fn from_name(name: &str) -> Option<Input> {
+        Some(match name {
+            "ray_pos" => Input::RayPos,
+            "ray_label_onehot" => Input::RayLabel,
+            "voxel" => Input::Voxel,
+            "cylinder" => Input::Cylinder,
+            "contact_body" => Input::ContactBody,
+            "contact_furniture_onehot" => Input::ContactFurniture,
+            "prev_key_pose" => Input::PrevKeyPose,
+            "root_vel_hist" => Input::RootVelHist,
+            "iiw" => Input::Iiw,
+            "z" => Input::Z,
+            _ => return None,
+        })
+    }
+
+    /// Per-row shape (without the batch axis); empty for `z`.
+    fn row_shape(self) -> &'static [usize] {
+        // Static tables so the shapes can be borrowed without allocating per run.
+        const RAYS3: [usize; 2] = [RAY_COUNT, 3];
+        const RAYSL: [usize; 2] = [RAY_COUNT, LABEL_COUNT];
+        const RAYSE: [usize; 2] = [RAY_COUNT, EFFECTOR_COUNT];
+        const VOX: [usize; 1] = [VOXEL_LEN];
+        const CYL: [usize; 1] = [CYLINDER_LEN];
+        const CB: [usize; 1] = [EFFECTOR_COUNT];
+        const CF: [usize; 1] = [EFFECTOR_COUNT * LABEL_COUNT];
+        const KP: [usize; 1] = [KEY_POSE_LEN];
+        const RV: [usize; 1] = [30];
+        match self {
+            Input::RayPos => &RAYS3,
+            Input::RayLabel => &RAYSL,
+            Input::Voxel => &VOX,
+            Input::Cylinder => &CYL,
+            Input::ContactBody => &CB,
+            Input::ContactFurniture => &CF,
+            Input::PrevKeyPose => &KP,
+            Input::RootVelHist => &RV,
+            Input::Iiw => &RAYSE,
+            // z is the only input whose width comes from the model (`row_len`).
+            Input::Z => &[],
+        }
+    }
+
+    fn row_len(self, latent: usize) -> usize {
+        match self {
+            Input::Z => latent,
+            _ => self.row_shape().iter().product(),
+        }
+    }
+}
+
+struct Running {
+    session: Session,
+    /// One batch buffer per input, reused across runs.
+    buffers: Vec<Vec<f32>>,
+}
+
+/// One loaded decoder (IIW or key pose).
+pub struct Decoder {
+    pub file: PathBuf,
+    pub meta: DecoderMeta,
+    pub inputs: Vec<(String, Input)>,
+    pub output: String,
+    pub output_len: usize,
+    pub bytes: usize,
+    running: Mutex<Running>,
+}
+
+impl Decoder {
+    /// Load `path` on the (already initialised) backend and check its metadata and signature.
+    pub fn load(path: &Path, backend: &Backend, expect_kind: &str) -> Result<Decoder, InferError> {
+        init(backend)?;
+        let file = path.display().to_string();
+        let bad = |msg: String| InferError::Model {
+            file: file.clone(),
+            msg,
+        };
+        let bytes = std::fs::read(path).map_err(|e| bad(format!("cannot read: {e}")))?;
+        let meta = DecoderMeta::parse(path, &bytes)?;
+        if meta.kind != expect_kind {
+            return Err(bad(format!(
+                "is a `{}` model, expected `{expect_kind}`",
+                meta.kind
+            )));
+        }
+        let threads = match backend {
+            Backend::OnnxRuntime { threads, .. } => (*threads).max(1),
+            Backend::Tract => 1,
+        };
+        let env = ENV
+            .get()
+            .ok_or_else(|| bad("the inference backend is not initialised".into()))?;
+        let session = Session::builder(env)
+            .and_then(|b| {
+                b.with_optimization_level(GraphOptimizationLevel::Level3)
+                    .map_err(Into::into)
+            })
+            .and_then(|b| b.with_intra_threads(threads).map_err(Into::into))
+            .and_then(|b| b.with_inter_threads(1).map_err(Into::into));
+        let mut builder = session.map_err(|e| bad(format!("session options: {e}")))?;
+        if matches!(backend, Backend::OnnxRuntime { .. }) {
+            // Spinning threads steal the cores the solver and other sessions need.
+            builder = builder
+                .with_intra_op_spinning(false)
+                .map_err(|e| bad(format!("session options: {e}")))?;
+        }
+        let session = builder
+            .commit_from_memory(&bytes)
+            .map_err(|e| bad(format!("cannot load the graph: {e}")))?;
+        let mut inputs = Vec::new();
+        for outlet in session.inputs() {
+            let name = outlet.name().to_string();
+            let input = Input::from_name(&name).ok_or_else(|| {
+                bad(format!(
+                    "unknown input `{name}` (not a feature this server computes)"
+                ))
+            })?;
+            inputs.push((name, input));
+        }
+        if !inputs.iter().any(|(_, i)| *i == Input::Z) {
+            return Err(bad("has no `z` input".into()));
+        }
+        let output = session
+            .outputs()
+            .first()
+            .map(|o| o.name().to_string())
+            .ok_or_else(|| bad("has no output".into()))?;
+        let output_len = match expect_kind {
+            "iiw" => RAY_COUNT * EFFECTOR_COUNT,
+            _ => KEY_POSE_LEN,
+        };
+        let buffers = vec![Vec::new(); inputs.len()];
+        Ok(Decoder {
+            file: path.to_path_buf(),
+            meta,
+            inputs,
+            output,
+            output_len,
+            bytes: bytes.len(),
+            running: Mutex::new(Running { session, buffers }),
+        })
+    }
+
+    pub fn needs(&self, input: Input) -> bool {
+        self.inputs.iter().any(|(_, i)| *i == input)
+    }
+
+    /// Run a batch. `iiw[r]` is row r's Ê^IIW (only read if the decoder takes it); `z` picks the
+    /// latent of each row. Writes `rows.len() × output_len` values to `out`.
+    pub fn run(
+        &self,
+        rows: &[&Condition],
+        iiw: &[&[f32]],
+        z: impl Fn(&Condition) -> &[f32],
+        out: &mut Vec<f32>,
+    ) -> Result<(), InferError> {
+        let b = rows.len();
+        out.clear();
+        if b == 0 {
+            return Ok(());
+        }
+        let latent = self.meta.latent_dim;
+        let err = |msg: String| InferError::Run {
+            file: self.file.display().to_string(),
+            msg,
+        };
+        let mut guard = self
+            .running
+            .lock()
+            .map_err(|_| err("decoder poisoned by a panic".into()))?;
+        let Running { session, buffers } = &mut *guard;
+        for ((_, input), buf) in self.inputs.iter().zip(buffers.iter_mut()) {
+            let len = input.row_len(latent);
+            buf.clear();
+            buf.reserve(b * len);
+            for (r, row) in rows.iter().enumerate() {
+                let src: &[f32] = match input {
+                    Input::RayPos => &row.ray_pos,
+                    Input::RayLabel => &row.ray_label_onehot,
+                    Input::Voxel => &row.voxel,
+                    Input::Cylinder => &row.cylinder,
+                    Input::ContactBody => &row.contact_body,
+                    Input::ContactFurniture => &row.contact_furniture_onehot,
+                    Input::PrevKeyPose => &row.prev_key_pose,
+                    Input::RootVelHist => &row.root_vel_hist,
+                    Input::Iiw => iiw.get(r).copied().unwrap_or(&[]),
+                    Input::Z => z(row),
+                };
+                if *input == Input::Z && src.is_empty() {
+                    buf.resize(buf.len() + len, 0.0); // z = 0: the deterministic default
+                } else if src.len() != len {
+                    return Err(err(format!(
+                        "row {r}: input {input:?} has {} values, the model takes {len}",
+                        src.len()
+                    )));
+                } else {
+                    buf.extend_from_slice(src);
+                }
+            }
+        }
+        let mut values = Vec::with_capacity(self.inputs.len());
+        for ((name, input), buf) in self.inputs.iter().zip(buffers.iter()) {
+            let mut shape = Vec::with_capacity(3);
+            shape.push(b);
+            match input {
+                Input::Z => shape.push(latent),
+                _ => shape.extend_from_slice(input.row_shape()),
+            }
+            let t = TensorRef::from_array_view((shape, buf.as_slice()))
+                .map_err(|e| err(format!("input {name}: {e}")))?;
+            values.push((name.as_str(), t));
+        }
+        let outputs = session
+            .run(values)
+            .map_err(|e| err(format!("inference failed: {e}")))?;
+        let (shape, data) = outputs[0]
+            .try_extract_tensor::<f32>()
+            .map_err(|e| err(format!("output {}: {e}", self.output)))?;
+        if data.len() != b * self.output_len {
+            return Err(err(format!(
+                "output {} has shape {shape:?}, expected {b} × {}",
+                self.output, self.output_len
+            )));
+        }
+        out.extend_from_slice(data);
+        Ok(())
+    }
+}

@@ -1,0 +1,123 @@
+//! Retargeting (DESIGN §1): `Session` composes sensing, inference, hand targets and the
+//! whole-body solve per frame; `retarget_clip` runs a whole clip through one session. The one
+//! place that composes the pure core; used by the CLI, the tests and the server alike.
+
+mod labels;
+mod session;
+
+pub use labels::LabelRules;
+pub use session::{
+    ENGAGE_FRAMES, ENGAGED_HAND_FACTOR, REGULARIZER, Session, SessionConfig, StageTimings,
+    StepOutput,
+};
+
+use crate::infer::{Generator, InferError};
+use crate::scene::Label;
+use crate::sensing::contact::ContactLabels;
+use crate::skeleton::{Pose, Skeleton};
+
+#[derive(Debug, thiserror::Error)]
+pub enum RetargetError {
+    #[error("{field}: {msg}")]
+    Config { field: &'static str, msg: String },
+    #[error("label rule `{rule}`: {msg}")]
+    Rule { rule: String, msg: String },
+    #[error("frame {index}: {msg}")]
+    Frame { index: u64, msg: String },
+    #[error("clip: {0}")]
+    Clip(String),
+    #[error(
+        "the target scene has no surface for what the source touches ({labels}); add that furniture to the target scene or map it with a label rule, e.g. desk=board"
+    )]
+    NoSurface { labels: String },
+    #[error("finish() called without a prepared frame")]
+    Order,
+    #[error("model output: {0}")]
+    Model(String),
+    #[error(transparent)]
+    Infer(#[from] InferError),
+}
+
+impl RetargetError {
+    /// The request field at fault, for wire errors (gRPC details, problem+json).
+    pub fn field(&self) -> Option<String> {
+        match self {
+            RetargetError::Config { field, .. } => Some((*field).to_string()),
+            RetargetError::Rule { .. } => Some("label_rules".into()),
+            RetargetError::Frame { index, .. } => Some(format!("frames[{index}]")),
+            RetargetError::Clip(_) => Some("frames".into()),
+            RetargetError::NoSurface { .. } => Some("target_scene".into()),
+            _ => None,
+        }
+    }
+
+    /// Whether the caller's input is at fault (INVALID_ARGUMENT / 422) rather than the server.
+    pub fn is_input_error(&self) -> bool {
+        !matches!(
+            self,
+            RetargetError::Order | RetargetError::Model(_) | RetargetError::Infer(_)
+        )
+    }
+}
+
+/// Furniture labels the source clip touches that the target scene (after the rules) cannot offer.
+/// Ground is always there; contacts explicitly mapped to null are fine.
+pub fn missing_surfaces(cfg: &SessionConfig, poses: &[Pose]) -> Vec<Label> {
+    let skel = Skeleton::new(cfg.height);
+    let mut g = Default::default();
+    let mut touched = [false; crate::scene::LABEL_COUNT];
+    for p in poses {
+        skel.forward_into(p, &mut g);
+        let c = ContactLabels::sense(&cfg.source, &g, cfg.height);
+        for (on, l) in c.body.iter().zip(c.furniture) {
+            if *on {
+                touched[l.index()] = true;
+            }
+        }
+    }
+    Label::ALL
+        .iter()
+        .copied()
+        .filter(|&l| touched[l.index()] && l != Label::Ground && l != Label::Null)
+        .filter(|&l| {
+            let explicit_drop = cfg.rules.explicit(l) == Some(None);
+            !explicit_drop && cfg.rules.remap(l, &cfg.target).is_none()
+        })
+        .collect()
+}
+
+/// Retarget a whole clip (canonical poses at `cfg.fps`) with one session. Checks the clip first
+/// (empty, non-finite joints) and that the target can host the interaction; then answers every
+/// frame in order. `progress` is called after each frame with (done, total).
+pub fn retarget_clip(
+    cfg: SessionConfig,
+    poses: &[Pose],
+    g: &dyn Generator,
+    mut progress: impl FnMut(usize, usize),
+) -> Result<Vec<StepOutput>, RetargetError> {
+    if poses.is_empty() {
+        return Err(RetargetError::Clip("has no frames".into()));
+    }
+    for (i, p) in poses.iter().enumerate() {
+        session::checked(p, i as u64)?;
+    }
+    let missing = missing_surfaces(&cfg, poses);
+    if !missing.is_empty() {
+        let labels = missing
+            .iter()
+            .map(|l| l.name())
+            .collect::<Vec<_>>()
+            .join(", ");
+        return Err(RetargetError::NoSurface { labels });
+    }
+    let mut s = Session::new(cfg, g.info())?;
+    let mut out = Vec::with_capacity(poses.len());
+    for p in poses {
+        out.push(s.step(p, g)?);
+        progress(out.len(), poses.len());
+    }
+    Ok(out)
+}
+
+#[cfg(test)]
+mod tests;

@@ -1,0 +1,420 @@
+//! `Session`: the per-character pipeline of DESIGN §1, one frame at a time.
+//!
+//! Synchronous and I/O-free; buffers are allocated once. A frame runs in two stages so a server
+//! can batch inference across sessions: [`Session::prepare`] senses (rays on both scenes,
+//! contacts, label remapping, hand targets) and fills the network [`Condition`];
+//! [`Session::finish`] takes the generators' output and solves the whole-body pose.
+//! [`Session::step`] does both with a batch of one.
+
+use super::{LabelRules, RetargetError};
+use crate::infer::{Condition, Generated, Generator, ModelInfo};
+use crate::scene::{LABEL_COUNT, Label, Scene};
+use crate::sensing::contact::ContactLabels;
+use crate::sensing::cylinder::Cylinder;
+use crate::sensing::keypose::{KEY_POSE_LEN, KeyPose};
+use crate::sensing::rays::{InterFaceRays, RAY_COUNT};
+use crate::sensing::root::{Root, RootVelocity, VELOCITY_HISTORY};
+use crate::sensing::voxel::Voxel;
+use crate::skeleton::{
+    DEFAULT_HEIGHT, Effector, GlobalPose, JOINT_COUNT, Joint, JointFrame, Pose, Skeleton,
+};
+use crate::solve::hands::hand_target;
+use crate::solve::{LmSettings, SolveReport, Solver, Targets, Weights};
+use glam::Vec3;
+use rand::{RngExt, SeedableRng};
+use rand_chacha::ChaCha8Rng;
+use std::sync::Arc;
+use std::time::{Duration, Instant};
+
+/// Frames of continuous hand contact after which the hand counts as engaged (0.5 s at 30 FPS):
+/// before, ω_h < ω_i so the key pose leads the reach; after, ω_h > ω_i so the hand stays on the
+/// surface while it writes or points (paper §3.4).
+pub const ENGAGE_FRAMES: u32 = 15;
+/// ω_h once engaged, as a multiple of the engaging ω_h (0.5 → 2.0, above ω_i = 1).
+pub const ENGAGED_HAND_FACTOR: f32 = 4.0;
+
+/// ω_r of the session solve. The paper's 0.1 multiplies a norm; on our squared residuals it held
+/// the body back: fed the TRUE key poses of a walking clip, feet lagged by 8–9 cm (test
+/// `true_key_poses_reproduce_the_source_body`); 0.01 gives 1.6 cm worst, 0.7 mm mean.
+pub const REGULARIZER: f32 = 0.01;
+
+/// Everything a session needs besides the models.
+#[derive(Clone)]
+pub struct SessionConfig {
+    pub source: Arc<Scene>,
+    pub target: Arc<Scene>,
+    /// Character height in metres (contact sphere radii and IIW bounds scale with it).
+    pub height: f32,
+    pub fps: f32,
+    pub rules: LabelRules,
+    pub weights: Weights,
+    pub lm: LmSettings,
+    /// `None`: z = 0 (deterministic). `Some(seed)`: z ~ N(0, I) from this seed.
+    pub seed: Option<u64>,
+}
+
+impl SessionConfig {
+    pub fn new(source: Arc<Scene>, target: Arc<Scene>) -> SessionConfig {
+        SessionConfig {
+            source,
+            target,
+            height: DEFAULT_HEIGHT,
+            fps: 30.0,
+            rules: LabelRules::default(),
+            weights: Weights {
+                regularizer: REGULARIZER,
+                ..Weights::default()
+            },
+            lm: LmSettings::default(),
+            seed: None,
+        }
+    }
+}
+
+/// Wall time of each stage of one frame.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StageTimings {
+    pub sensing: Duration,
+    pub inference: Duration,
+    pub solve: Duration,
+}
+
+/// One answered frame.
+#[derive(Clone, Debug)]
+pub struct StepOutput {
+    pub index: u64,
+    /// The optimised whole-body pose q (hips translation + local rotations), world space.
+    pub pose: Pose,
+    pub global: GlobalPose,
+    /// p̂^key as generated, in `root`'s frame.
+    pub key_pose: KeyPose,
+    pub root: Root,
+    /// What the source frame touches in the source scene.
+    pub source_contacts: ContactLabels,
+    /// Those contacts after label remapping: what the network was asked to touch in the target.
+    pub remapped: ContactLabels,
+    /// Eq. 12 hand targets (left, right), world space.
+    pub hand_targets: [Option<Vec3>; 2],
+    pub solve: SolveReport,
+    pub timings: StageTimings,
+}
+
+/// Per-stream state: the autoregressive history and every buffer the pipeline reuses.
+pub struct Session {
+    cfg: SessionConfig,
+    skeleton: Skeleton,
+    needs_rays: bool,
+    needs_voxel: bool,
+    needs_cylinder: bool,
+    iiw_latent: usize,
+    key_latent: usize,
+    rng: Option<ChaCha8Rng>,
+    source_global: GlobalPose,
+    source_rays: Box<InterFaceRays>,
+    target_rays: Box<InterFaceRays>,
+    voxel: Box<Voxel>,
+    cylinder: Box<Cylinder>,
+    condition: Condition,
+    scratch: Vec<(f32, Vec3)>,
+    solver: Solver,
+    // Per-frame results of `prepare`, read by `finish`.
+    pending: Option<Pending>,
+    // History.
+    frames: u64,
+    prev_root: Option<Root>,
+    prev_key: Option<KeyPose>,
+    velocities: [RootVelocity; VELOCITY_HISTORY],
+    prev_pose: Option<Pose>,
+    hand_frames: [u32; 2],
+}
+
+#[derive(Clone, Copy)]
+struct Pending {
+    root: Root,
+    source_pose: Pose,
+    source_contacts: ContactLabels,
+    remapped: ContactLabels,
+    hand_targets: [Option<Vec3>; 2],
+    sensing: Duration,
+}
+
+/// (effector, hand joint) for the LM's hand slots: index 0 left, 1 right.
+const HANDS: [(Effector, Joint); 2] = [
+    (Effector::LeftHand, Joint::LeftHand),
+    (Effector::RightHand, Joint::RightHand),
+];
+
+impl Session {
+    pub fn new(cfg: SessionConfig, info: &ModelInfo) -> Result<Session, RetargetError> {
+        if !(cfg.height.is_finite() && (0.5..=3.0).contains(&cfg.height)) {
+            return Err(RetargetError::Config {
+                field: "height",
+                msg: format!("{} m is not a character height (0.5–3 m)", cfg.height),
+            });
+        }
+        if !(cfg.fps.is_finite() && cfg.fps > 0.0) {
+            return Err(RetargetError::Config {
+                field: "fps",
+                msg: format!("{} must be a positive number", cfg.fps),
+            });
+        }
+        let condition = Condition {
+            ray_pos: vec![0.0; RAY_COUNT * 3],
+            ray_label_onehot: vec![0.0; RAY_COUNT * LABEL_COUNT],
+            ..Condition::default()
+        };
+        Ok(Session {
+            skeleton: Skeleton::new(cfg.height),
+            needs_rays: info.needs_rays,
+            needs_voxel: info.needs_voxel,
+            needs_cylinder: info.needs_cylinder,
+            iiw_latent: info.iiw_latent,
+            key_latent: info.key_latent,
+            rng: cfg.seed.map(ChaCha8Rng::seed_from_u64),
+            source_global: GlobalPose::default(),
+            source_rays: Box::default(),
+            target_rays: Box::default(),
+            voxel: Box::default(),
+            cylinder: Box::default(),
+            condition,
+            scratch: Vec::with_capacity(RAY_COUNT),
+            solver: Solver::default(),
+            pending: None,
+            frames: 0,
+            prev_root: None,
+            prev_key: None,
+            velocities: [RootVelocity::default(); VELOCITY_HISTORY],
+            prev_pose: None,
+            hand_frames: [0; 2],
+            cfg,
+        })
+    }
+
+    pub fn config(&self) -> &SessionConfig {
+        &self.cfg
+    }
+
+    pub fn skeleton(&self) -> &Skeleton {
+        &self.skeleton
+    }
+
+    pub fn frames_done(&self) -> u64 {
+        self.frames
+    }
+
+    /// The condition of the prepared frame (after [`Session::prepare`]).
+    pub fn condition(&self) -> &Condition {
+        &self.condition
+    }
+
+    /// Stage 1: sense the source frame (canonical pose, world space, metres, Y up) and fill the
+    /// network condition. Calling it twice without `finish` replaces the pending frame.
+    pub fn prepare(&mut self, frame: &Pose) -> Result<&Condition, RetargetError> {
+        let t0 = Instant::now();
+        let frame = checked(frame, self.frames)?;
+        self.skeleton.forward_into(&frame, &mut self.source_global);
+        let g = &self.source_global;
+        let root = Root::from_pose(g);
+        let (src, tar) = (&*self.cfg.source, &*self.cfg.target);
+        let source_contacts = ContactLabels::sense(src, g, self.cfg.height);
+        let mut remapped = self.cfg.rules.apply(&source_contacts, tar);
+        self.source_rays.cast(src, &root);
+        self.target_rays.cast(tar, &root);
+
+        // Hands: Eq. 12 targets; a hand with no matching surface near it in the target is free.
+        let mut hand_targets = [None; 2];
+        for (slot, (eff, joint)) in HANDS.iter().enumerate() {
+            let (Some(from), Some(to)) = (source_contacts.touches(*eff), remapped.touches(*eff))
+            else {
+                continue;
+            };
+            hand_targets[slot] = if to == Label::Ground {
+                None // hands on the floor keep to the key pose
+            } else {
+                hand_target(
+                    g.position(*joint),
+                    &self.source_rays,
+                    &self.target_rays,
+                    &root,
+                    from,
+                    to,
+                    &mut self.scratch,
+                )
+            };
+            if hand_targets[slot].is_none() && to != Label::Ground {
+                remapped.body[eff.index()] = false;
+                remapped.furniture[eff.index()] = Label::Null;
+            }
+        }
+
+        // Condition: geometry of the TARGET scene at the source root, state, history.
+        let c = &mut self.condition;
+        if self.needs_rays {
+            for (i, p) in self.target_rays.points.iter().enumerate() {
+                c.ray_pos[i * 3..i * 3 + 3].copy_from_slice(&p.to_array());
+            }
+            c.ray_label_onehot.fill(0.0);
+            for (i, l) in self.target_rays.labels.iter().enumerate() {
+                c.ray_label_onehot[i * LABEL_COUNT + l.index()] = 1.0;
+            }
+        }
+        if self.needs_voxel {
+            self.voxel.sense(tar, &root);
+            c.voxel.clear();
+            c.voxel.extend_from_slice(&self.voxel.values);
+        }
+        if self.needs_cylinder {
+            self.cylinder.sense(tar, &root);
+            c.cylinder.clear();
+            c.cylinder.extend_from_slice(&self.cylinder.values);
+        }
+        c.contact_body = remapped.body.map(|b| if b { 1.0 } else { 0.0 });
+        c.contact_furniture_onehot = remapped.furniture_one_hot();
+        let (prev_key, vel) = match (&self.prev_root, &self.prev_key) {
+            (Some(pr), Some(pk)) => (pk.reframe(pr, &root), root.velocity_from(pr)),
+            // First frame: the source's own key pose stands in for the missing history, as the
+            // dataset's first frames do.
+            _ => (KeyPose::from_global(g, &root), RootVelocity::default()),
+        };
+        c.prev_key_pose = prev_key.to_array();
+        self.velocities.rotate_left(1);
+        self.velocities[VELOCITY_HISTORY - 1] = vel;
+        for (k, v) in self.velocities.iter().enumerate() {
+            c.root_vel_hist[k * 3..k * 3 + 3].copy_from_slice(&v.to_array());
+        }
+        if let Some(rng) = &mut self.rng {
+            fill_normal(rng, &mut c.z_iiw, self.iiw_latent);
+            fill_normal(rng, &mut c.z_key, self.key_latent);
+        }
+        self.pending = Some(Pending {
+            root,
+            source_pose: frame,
+            source_contacts,
+            remapped,
+            hand_targets,
+            sensing: t0.elapsed(),
+        });
+        Ok(&self.condition)
+    }
+
+    /// Stage 2: hand weights, whole-body LM, history update.
+    pub fn finish(&mut self, out: &Generated) -> Result<StepOutput, RetargetError> {
+        let p = self.pending.take().ok_or(RetargetError::Order)?;
+        if let Some(i) = out.key_pose.iter().position(|v| !v.is_finite()) {
+            return Err(RetargetError::Model(format!(
+                "frame {}: the key-pose generator returned a non-finite value at {i}",
+                self.frames
+            )));
+        }
+        let t0 = Instant::now();
+        let key = KeyPose::from_array(&out.key_pose);
+        let world: [JointFrame; 15] = key.joints.map(|f| JointFrame {
+            position: p.root.to_world(f.position),
+            up: p.root.dir_to_world(f.up).normalize_or_zero(),
+            forward: p.root.dir_to_world(f.forward).normalize_or_zero(),
+        });
+        let mut weights = self.cfg.weights;
+        for (slot, (eff, _)) in HANDS.iter().enumerate() {
+            let on = p.hand_targets[slot].is_some() && p.remapped.body[eff.index()];
+            self.hand_frames[slot] = if on { self.hand_frames[slot] + 1 } else { 0 };
+        }
+        // One weight for both hands (the LM has one ω_h): engaged when every targeted hand is.
+        let targeted: Vec<u32> = (0..2)
+            .filter(|&s| p.hand_targets[s].is_some())
+            .map(|s| self.hand_frames[s])
+            .collect();
+        if !targeted.is_empty() && targeted.iter().all(|&f| f >= ENGAGE_FRAMES) {
+            weights.hands *= ENGAGED_HAND_FACTOR;
+        }
+        let mut pose = self.prev_pose.unwrap_or(p.source_pose);
+        let report = self.solver.solve(
+            &self.skeleton,
+            &mut pose,
+            &Targets {
+                key: &world,
+                hands: p.hand_targets,
+                previous: self.prev_pose.as_ref(),
+            },
+            &weights,
+            &self.cfg.lm,
+        );
+        let global = self.skeleton.forward(&pose);
+        let index = self.frames;
+        self.frames += 1;
+        self.prev_root = Some(p.root);
+        self.prev_key = Some(key);
+        self.prev_pose = Some(pose);
+        Ok(StepOutput {
+            index,
+            pose,
+            global,
+            key_pose: key,
+            root: p.root,
+            source_contacts: p.source_contacts,
+            remapped: p.remapped,
+            hand_targets: p.hand_targets,
+            solve: report,
+            timings: StageTimings {
+                sensing: p.sensing,
+                inference: Duration::ZERO,
+                solve: t0.elapsed(),
+            },
+        })
+    }
+
+    /// Both stages, inference as a batch of one.
+    pub fn step(&mut self, frame: &Pose, g: &dyn Generator) -> Result<StepOutput, RetargetError> {
+        self.prepare(frame)?;
+        let t = Instant::now();
+        let mut out = Vec::with_capacity(1);
+        g.generate(&[&self.condition], &mut out)?;
+        let inference = t.elapsed();
+        let first = out.first().ok_or_else(|| {
+            RetargetError::Model("the generator returned no row for the frame".into())
+        })?;
+        let mut res = self.finish(first)?;
+        res.timings.inference = inference;
+        Ok(res)
+    }
+}
+
+/// Reject non-finite input naming the joint; normalise rotations.
+pub(super) fn checked(frame: &Pose, index: u64) -> Result<Pose, RetargetError> {
+    if !frame.hips.is_finite() {
+        return Err(RetargetError::Frame {
+            index,
+            msg: format!("hips position {} is not finite", frame.hips),
+        });
+    }
+    let mut out = *frame;
+    for j in 0..JOINT_COUNT {
+        let q = frame.rotations[j];
+        let n = q.length();
+        if !q.is_finite() || n < 1e-6 {
+            let name = Joint::ALL[j].name();
+            return Err(RetargetError::Frame {
+                index,
+                msg: format!("joint {name} rotation {q} is not a finite non-zero quaternion"),
+            });
+        }
+        out.rotations[j] = q / n;
+    }
+    Ok(out)
+}
+
+fn fill_normal(rng: &mut ChaCha8Rng, z: &mut Vec<f32>, n: usize) {
+    z.clear();
+    while z.len() < n {
+        // Box–Muller: two normals per pair of uniforms.
+        let u1: f32 = rng.random::<f32>().max(1e-7);
+        let u2: f32 = rng.random();
+        let r = (-2.0 * u1.ln()).sqrt();
+        let a = std::f32::consts::TAU * u2;
+        z.push(r * a.cos());
+        if z.len() < n {
+            z.push(r * a.sin());
+        }
+    }
+}
+
+const _: () = assert!(KEY_POSE_LEN == 135);

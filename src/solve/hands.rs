@@ -1,0 +1,165 @@
+//! Hand targets from InterFaceRays correspondences (paper Eq. 12, DESIGN §2).
+//!
+//! For the label a hand touches in the source, the source and target ray points with that label
+//! (after remapping, the target's label) at the same ray index are correspondences cp^src_j,
+//! cp^tar_j. Nearer correspondences weigh more: with d_j = ‖hand − cp^src_j‖, m = mean(d),
+//! dmin = min(d), r_j = 1 − (d_j − dmin)/(m − dmin) for dmin < d_j < m, else 0, normalised to sum 1.
+//! Target hand = Σ r_j (hand − cp^src_j + cp^tar_j): the hand keeps its offset from the surface
+//! points near it, carried over to where those points are in the target.
+
+use crate::scene::Label;
+use crate::sensing::rays::{InterFaceRays, RAY_COUNT};
+use crate::sensing::root::Root;
+use glam::Vec3;
+
+/// Correspondences farther than this from the hand are ignored: a hand on an armrest should follow
+/// the armrest, not the seat 0.5 m away that has the same label.
+pub const CORRESPONDENCE_RADIUS: f32 = 0.6;
+
+/// The hand's target in world space, or `None` when no ray index sees `source_label` in the
+/// source and `target_label` in the target within [`CORRESPONDENCE_RADIUS`] of the hand.
+/// `scratch` is reused between calls (no allocation once grown).
+#[allow(clippy::too_many_arguments)]
+pub fn hand_target(
+    hand: Vec3,
+    source: &InterFaceRays,
+    target: &InterFaceRays,
+    root: &Root,
+    source_label: Label,
+    target_label: Label,
+    scratch: &mut Vec<(f32, Vec3)>,
+) -> Option<Vec3> {
+    scratch.clear();
+    for i in 0..RAY_COUNT {
+        if source.labels[i] != source_label || target.labels[i] != target_label {
+            continue;
+        }
+        let src = root.to_world(source.points[i]);
+        let d = hand.distance(src);
+        if d <= CORRESPONDENCE_RADIUS {
+            let tar = root.to_world(target.points[i]);
+            scratch.push((d, tar - src));
+        }
+    }
+    eq12(scratch).map(|shift| hand + shift)
+}
+
+/// Σ r_j (cp^tar_j − cp^src_j) from (d_j, cp^tar_j − cp^src_j) pairs.
+pub fn eq12(pairs: &[(f32, Vec3)]) -> Option<Vec3> {
+    let (first, _) = *pairs.first()?;
+    let (mut dmin, mut sum) = (first, 0.0);
+    for &(d, _) in pairs {
+        dmin = dmin.min(d);
+        sum += d;
+    }
+    let m = sum / pairs.len() as f32;
+    let mut total = 0.0;
+    let mut acc = Vec3::ZERO;
+    if m - dmin > 1e-6 {
+        for &(d, shift) in pairs {
+            // Eq. 12's open interval leaves the nearest point itself at 0; ties at dmin get the
+            // full weight instead so a single nearest correspondence still counts.
+            let r = if d <= dmin + 1e-6 {
+                1.0
+            } else if d < m {
+                1.0 - (d - dmin) / (m - dmin)
+            } else {
+                0.0
+            };
+            total += r;
+            acc += shift * r;
+        }
+    }
+    if total <= 0.0 {
+        // All correspondences equally far: plain mean.
+        let n = pairs.len() as f32;
+        return Some(pairs.iter().map(|p| p.1).sum::<Vec3>() / n);
+    }
+    Some(acc / total)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::sensing::rays::MISS_POINT;
+
+    fn rays(points: &[(usize, Vec3, Label)]) -> InterFaceRays {
+        let mut r = InterFaceRays {
+            points: [MISS_POINT; RAY_COUNT],
+            labels: [Label::Null; RAY_COUNT],
+        };
+        for &(i, p, l) in points {
+            r.points[i] = p;
+            r.labels[i] = l;
+        }
+        r
+    }
+
+    #[test]
+    fn a_raised_desk_raises_the_hand_by_the_same_amount() {
+        let root = Root::default();
+        let pts: Vec<_> = (0..5)
+            .map(|i| (i, Vec3::new(0.1 * i as f32, 0.75, 0.5), Label::Desk))
+            .collect();
+        let up: Vec<_> = pts
+            .iter()
+            .map(|&(i, p, l)| (i, p + Vec3::Y * 0.2, l))
+            .collect();
+        let hand = Vec3::new(0.12, 0.78, 0.5);
+        let mut s = Vec::new();
+        let t = hand_target(
+            hand,
+            &rays(&pts),
+            &rays(&up),
+            &root,
+            Label::Desk,
+            Label::Desk,
+            &mut s,
+        )
+        .unwrap();
+        assert!((t - (hand + Vec3::Y * 0.2)).length() < 1e-5, "{t}");
+    }
+
+    #[test]
+    fn nearer_correspondences_dominate() {
+        // d = 0.1 (shift +x), 0.3 (shift +z), 0.5 (shift −x): m = 0.3, so only the nearest counts.
+        let pairs = [(0.1, Vec3::X), (0.3, Vec3::Z), (0.5, -Vec3::X)];
+        assert_eq!(eq12(&pairs), Some(Vec3::X));
+        let pairs = [(0.1, Vec3::X), (0.2, Vec3::Z), (0.6, -Vec3::X)];
+        // m = 0.3: r = 1, 0.5, 0 → (X + 0.5 Z)/1.5
+        let t = eq12(&pairs).unwrap();
+        assert!((t - (Vec3::X + Vec3::Z * 0.5) / 1.5).length() < 1e-5);
+    }
+
+    #[test]
+    fn remapped_labels_pair_desk_with_board_and_nothing_else() {
+        let root = Root::default();
+        let src = rays(&[(3, Vec3::new(0.0, 0.75, 0.4), Label::Desk)]);
+        let tar = rays(&[(3, Vec3::new(0.0, 1.2, 0.6), Label::Board)]);
+        let hand = Vec3::new(0.0, 0.8, 0.4);
+        let mut s = Vec::new();
+        assert!(hand_target(hand, &src, &tar, &root, Label::Desk, Label::Desk, &mut s).is_none());
+        let t = hand_target(hand, &src, &tar, &root, Label::Desk, Label::Board, &mut s).unwrap();
+        assert!((t - Vec3::new(0.0, 1.25, 0.6)).length() < 1e-5);
+    }
+
+    #[test]
+    fn nothing_near_the_hand_gives_no_target() {
+        let root = Root::default();
+        let src = rays(&[(0, Vec3::new(2.0, 0.75, 0.0), Label::Desk)]);
+        let mut s = Vec::new();
+        assert!(
+            hand_target(
+                Vec3::ZERO,
+                &src,
+                &src,
+                &root,
+                Label::Desk,
+                Label::Desk,
+                &mut s
+            )
+            .is_none()
+        );
+        assert!(eq12(&[]).is_none());
+    }
+}
