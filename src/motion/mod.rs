@@ -12,6 +12,7 @@
 pub mod bvh;
 pub mod clip;
 pub mod json;
+pub mod rig;
 
 #[cfg(test)]
 mod tests;
