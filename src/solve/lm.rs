@@ -108,17 +108,6 @@ fn is_trunk(j: Joint) -> bool {
     )
 }
 
-/// `j`'s ancestors and itself, as a bit set over joint indices.
-fn chain(j: Joint) -> u32 {
-    let mut bits = 0u32;
-    let mut cur = Some(j);
-    while let Some(c) = cur {
-        bits |= 1 << c.index();
-        cur = c.parent();
-    }
-    bits
-}
-
 /// Rotation vector of a unit quaternion (short way round).
 fn log(q: Quat) -> Vec3 {
     let q = if q.w < 0.0 { -q } else { q };
@@ -139,6 +128,203 @@ fn exp(v: Vec3) -> Quat {
     }
 }
 
+/// Longest root-to-joint chain among the key joints (Hips … LeftHand).
+const MAX_CHAIN: usize = 8;
+/// Columns of one key joint's Jacobian block: hips translation + 3 per chain joint.
+const MAX_COLS: usize = 3 + 3 * MAX_CHAIN;
+/// Residual rows of one key joint: position, up and forward, 3 each.
+const GROUP_ROWS: usize = 9;
+
+/// The joints whose parameters move joint `j` (its ancestors and itself), root first, and
+/// their count: the non-zero column blocks of `j`'s Jacobian rows.
+const fn chain_of(j: Joint) -> ([usize; MAX_CHAIN], usize) {
+    let mut rev = [0usize; MAX_CHAIN];
+    let mut n = 0;
+    let mut cur = Some(j);
+    while let Some(c) = cur {
+        rev[n] = c.index();
+        n += 1;
+        cur = c.parent();
+    }
+    let mut out = [0usize; MAX_CHAIN];
+    let mut i = 0;
+    while i < n {
+        out[i] = rev[n - 1 - i];
+        i += 1;
+    }
+    (out, n)
+}
+
+/// Global parameter index of each compact column of a joint's Jacobian block.
+const fn columns_of(j: Joint) -> ([usize; MAX_COLS], usize) {
+    let (chain, n) = chain_of(j);
+    let mut cols = [0usize; MAX_COLS];
+    let mut p = 0;
+    while p < 3 {
+        cols[p] = p;
+        p += 1;
+    }
+    let mut s = 0;
+    while s < n {
+        let mut k = 0;
+        while k < 3 {
+            cols[3 + 3 * s + k] = 3 + 3 * chain[s] + k;
+            k += 1;
+        }
+        s += 1;
+    }
+    (cols, 3 + 3 * n)
+}
+
+/// Chains of the key joints, in `KEY_JOINTS` order (computed at compile time).
+const KEY_CHAINS: [([usize; MAX_CHAIN], usize); 15] = {
+    let mut out = [([0usize; MAX_CHAIN], 0usize); 15];
+    let mut i = 0;
+    while i < 15 {
+        out[i] = chain_of(KEY_JOINTS[i]);
+        i += 1;
+    }
+    out
+};
+
+/// Compact columns of the key joints, in `KEY_JOINTS` order.
+const KEY_COLUMNS: [([usize; MAX_COLS], usize); 15] = {
+    let mut out = [([0usize; MAX_COLS], 0usize); 15];
+    let mut i = 0;
+    while i < 15 {
+        out[i] = columns_of(KEY_JOINTS[i]);
+        i += 1;
+    }
+    out
+};
+
+/// Index of `j` in `KEY_JOINTS`.
+const fn key_slot(j: Joint) -> usize {
+    let mut i = 0;
+    while i < 15 {
+        if KEY_JOINTS[i] as usize == j as usize {
+            return i;
+        }
+        i += 1;
+    }
+    panic!("not a key joint")
+}
+
+/// One key joint's (or hand target's) weighted Jacobian block, column-major over its compact
+/// columns, and its weighted residuals; unused rows stay zero.
+struct Block {
+    jac: [[f64; GROUP_ROWS]; MAX_COLS],
+    res: [f64; GROUP_ROWS],
+}
+
+impl Block {
+    const ZERO: Block = Block {
+        jac: [[0.0; GROUP_ROWS]; MAX_COLS],
+        res: [0.0; GROUP_ROWS],
+    };
+
+    /// Rows `row0..row0 + 3`: the weighted position of `j` minus `target`.
+    fn position(
+        &mut self,
+        g: &GlobalPose,
+        axes: &[[Vec3; 3]; JOINT_COUNT],
+        j: Joint,
+        target: Vec3,
+        weight: f32,
+        row0: usize,
+    ) {
+        let (chain, n) = KEY_CHAINS[key_slot_runtime(j)];
+        let s = weight as f64;
+        let p = g.position(j);
+        let d = p - target;
+        for c in 0..3 {
+            self.res[row0 + c] = (weight * d[c]) as f64;
+            for t in 0..3 {
+                self.jac[t][row0 + c] = if t == c { s } else { 0.0 };
+            }
+        }
+        for (slot, &a) in chain[..n].iter().enumerate() {
+            let d = p - g.positions[a];
+            for (k, axis) in axes[a].iter().enumerate() {
+                let v = axis.cross(d);
+                let col = &mut self.jac[3 + 3 * slot + k];
+                for c in 0..3 {
+                    col[row0 + c] = s * v[c] as f64;
+                }
+            }
+        }
+    }
+
+    /// Rows `row0..row0 + 3`: the weighted world image of `local` (up or forward) of `j` minus
+    /// `target`. The hips translation does not move an axis.
+    #[allow(clippy::too_many_arguments)]
+    fn axis(
+        &mut self,
+        g: &GlobalPose,
+        axes: &[[Vec3; 3]; JOINT_COUNT],
+        j: Joint,
+        local: Vec3,
+        target: Vec3,
+        weight: f32,
+        row0: usize,
+    ) {
+        let (chain, n) = KEY_CHAINS[key_slot_runtime(j)];
+        let s = weight as f64;
+        let v = g.rotations[j.index()] * local;
+        let e = v - target;
+        for c in 0..3 {
+            self.res[row0 + c] = (weight * e[c]) as f64;
+            for t in 0..3 {
+                self.jac[t][row0 + c] = 0.0;
+            }
+        }
+        for (slot, &a) in chain[..n].iter().enumerate() {
+            for (k, axis) in axes[a].iter().enumerate() {
+                let x = axis.cross(v);
+                let col = &mut self.jac[3 + 3 * slot + k];
+                for c in 0..3 {
+                    col[row0 + c] = s * x[c] as f64;
+                }
+            }
+        }
+    }
+
+    /// Add JᵀJ (lower triangle) and Jᵀr of the block's first `ncols` columns to the normal
+    /// equations, at the global indices `cols`.
+    fn accumulate(&self, cols: &[usize], jtj: &mut [f64], jtr: &mut [f64]) {
+        for (p, &gp) in cols.iter().enumerate() {
+            let cp = &self.jac[p];
+            jtr[gp] += dot9(cp, &self.res);
+            for (q, &gq) in cols.iter().enumerate().skip(p) {
+                jtj[gq * PARAMS + gp] += dot9(cp, &self.jac[q]);
+            }
+        }
+    }
+}
+
+#[inline(always)]
+fn dot9(a: &[f64; GROUP_ROWS], b: &[f64; GROUP_ROWS]) -> f64 {
+    let mut s = 0.0;
+    for r in 0..GROUP_ROWS {
+        s += a[r] * b[r];
+    }
+    s
+}
+
+#[inline]
+fn key_slot_runtime(j: Joint) -> usize {
+    const SLOTS: [usize; JOINT_COUNT] = {
+        let mut out = [usize::MAX; JOINT_COUNT];
+        let mut i = 0;
+        while i < 15 {
+            out[KEY_JOINTS[i] as usize] = key_slot(KEY_JOINTS[i]);
+            i += 1;
+        }
+        out
+    };
+    SLOTS[j.index()]
+}
+
 impl Solver {
     /// Refine `pose` in place toward `targets`.
     pub fn solve(
@@ -149,7 +335,9 @@ impl Solver {
         w: &Weights,
         s: &LmSettings,
     ) -> SolveReport {
-        let mut cost = self.linearize(skel, pose, targets, w);
+        // `cost` leaves the FK of `pose` in `self.global`, which `linearize` reuses.
+        let mut cost = self.cost(skel, pose, targets, w);
+        self.linearize(pose, targets, w);
         let initial = cost;
         let mut lambda = s.damping;
         let mut iterations = 0;
@@ -157,6 +345,7 @@ impl Solver {
             iterations += 1;
             let mut accepted = false;
             for _ in 0..8 {
+                // Only the lower triangle is read by the factorisation.
                 self.system.copy_from_slice(&self.jtj);
                 for i in 0..PARAMS {
                     self.system[i * PARAMS + i] += lambda * self.jtj[i * PARAMS + i] + 1e-9;
@@ -174,18 +363,23 @@ impl Solver {
                 if trial_cost < cost {
                     *pose = trial;
                     let drop = (cost - trial_cost) / cost.max(1e-30);
-                    cost = self.linearize(skel, pose, targets, w);
+                    cost = trial_cost;
                     lambda = (lambda * 0.3).max(1e-9);
                     accepted = true;
-                    if drop < s.tolerance as f64 {
+                    if drop < s.tolerance as f64 || iterations == s.max_iterations {
+                        // Converged or out of iterations: no further step needs the
+                        // linearisation at the new pose.
                         return SolveReport {
                             iterations,
                             initial_cost: initial,
                             final_cost: cost,
                         };
                     }
+                    // `self.global` holds the FK of the accepted pose.
+                    self.linearize(pose, targets, w);
                     break;
                 }
+                // Rejected: the linearisation at `pose` stays valid; only the damping grows.
                 lambda *= 10.0;
             }
             if !accepted {
@@ -199,76 +393,71 @@ impl Solver {
         }
     }
 
-    /// The cost at `pose` (FK only).
+    /// The cost at `pose`; leaves its FK in `self.global`.
     fn cost(&mut self, skel: &Skeleton, pose: &Pose, t: &Targets, w: &Weights) -> f64 {
         skel.forward_into(pose, &mut self.global);
         let mut c = 0.0;
-        residuals(&self.global, pose, t, w, |r, _, _| {
-            c += (r as f64) * (r as f64)
-        });
+        residuals(&self.global, pose, t, w, |r| c += (r as f64) * (r as f64));
         c
     }
 
-    /// Fill JᵀJ and Jᵀr at `pose`; returns the cost.
-    fn linearize(&mut self, skel: &Skeleton, pose: &Pose, t: &Targets, w: &Weights) -> f64 {
-        skel.forward_into(pose, &mut self.global);
+    /// Fill the lower triangle of JᵀJ and Jᵀr at `pose`, whose FK is in `self.global`. Each key
+    /// joint's rows only touch the hips translation and its chain's rotations, so JᵀJ is built
+    /// from those dense blocks.
+    fn linearize(&mut self, pose: &Pose, t: &Targets, w: &Weights) {
         self.jtj.iter_mut().for_each(|x| *x = 0.0);
         self.jtr.iter_mut().for_each(|x| *x = 0.0);
-        let g = self.global;
+        let g = &self.global;
         let (jtj, jtr) = (&mut self.jtj, &mut self.jtr);
-        let mut cost = 0.0;
-        let mut row = [0.0f64; PARAMS];
         // World rotation axes of every joint, once per linearisation (columns of its matrix).
         let axes: [[Vec3; 3]; JOINT_COUNT] = std::array::from_fn(|a| {
             let m = glam::Mat3::from_quat(g.rotations[a]);
             [m.x_axis, m.y_axis, m.z_axis]
         });
-        residuals(&g, pose, t, w, |r, kind, scale| {
-            cost += (r as f64) * (r as f64);
-            row.iter_mut().for_each(|x| *x = 0.0);
-            let (lo, hi) = fill_row(&g, &axes, kind, scale, &mut row);
-            // Upper triangle only, over the row's non-zero span: contiguous and vectorisable.
-            for a in lo..hi {
-                let ra = row[a];
-                if ra == 0.0 {
-                    continue;
-                }
-                jtr[a] += ra * r as f64;
-                let dst = &mut jtj[a * PARAMS + a..a * PARAMS + hi];
-                for (d, &rb) in dst.iter_mut().zip(&row[a..hi]) {
-                    *d += ra * rb;
-                }
-            }
-        });
-        // Mirror the upper triangle.
-        for a in 0..PARAMS {
-            for b in 0..a {
-                jtj[a * PARAMS + b] = jtj[b * PARAMS + a];
+        let mut block = Block::ZERO;
+        for (i, &j) in KEY_JOINTS.iter().enumerate() {
+            let wk = if is_trunk(j) { w.trunk } else { w.limbs }.sqrt();
+            let wo = wk * w.orientation.sqrt();
+            let want = t.key[i];
+            block.position(g, &axes, j, want.position, wk, 0);
+            block.axis(g, &axes, j, Vec3::Y, want.up, wo, 3);
+            block.axis(g, &axes, j, Vec3::Z, want.forward, wo, 6);
+            let (cols, n) = &KEY_COLUMNS[i];
+            block.accumulate(&cols[..*n], jtj, jtr);
+        }
+        let mut block = Block::ZERO;
+        for (side, hand) in [(0, Joint::LeftHand), (1, Joint::RightHand)] {
+            if let Some(target) = t.hands[side] {
+                block.position(g, &axes, hand, target, w.hands.sqrt(), 0);
+                let (cols, n) = &KEY_COLUMNS[key_slot_runtime(hand)];
+                block.accumulate(&cols[..*n], jtj, jtr);
             }
         }
-        cost
+        if let Some(prev) = t.previous {
+            // The regulariser's Jacobian is the identity (times its weight).
+            let wr = w.regularizer.sqrt();
+            let s = wr as f64;
+            let mut add = |i: usize, r: f32| {
+                jtj[i * PARAMS + i] += s * s;
+                jtr[i] += s * (wr * r) as f64;
+            };
+            let d = pose.hips - prev.hips;
+            for c in 0..3 {
+                add(c, d[c]);
+            }
+            for j in 0..JOINT_COUNT {
+                let d = log(prev.rotations[j].inverse() * pose.rotations[j]);
+                for c in 0..3 {
+                    add(3 + 3 * j + c, d[c]);
+                }
+            }
+        }
     }
 }
 
-/// Which quantity a residual measures, for its Jacobian row.
-#[derive(Clone, Copy)]
-enum Kind {
-    /// Component `c` of joint `j`'s position.
-    Position(Joint, usize),
-    /// Component `c` of joint `j`'s axis (`Vec3::Y` up or `Vec3::Z` forward).
-    Axis(Joint, Vec3, usize),
-    /// Regularizer on parameter index `i`.
-    Param(usize),
-}
-
-/// Visit every weighted residual `(value, kind, weight)`.
-fn residuals(
-    g: &GlobalPose,
-    pose: &Pose,
-    t: &Targets,
-    w: &Weights,
-    mut visit: impl FnMut(f32, Kind, f32),
-) {
+/// Visit every weighted residual (the cost is the sum of their squares; `Solver::linearize`
+/// builds the same residuals with their Jacobian).
+fn residuals(g: &GlobalPose, pose: &Pose, t: &Targets, w: &Weights, mut visit: impl FnMut(f32)) {
     for (i, &j) in KEY_JOINTS.iter().enumerate() {
         let wk = if is_trunk(j) { w.trunk } else { w.limbs }.sqrt();
         let wo = wk * w.orientation.sqrt();
@@ -278,9 +467,9 @@ fn residuals(
         let u = r * Vec3::Y - want.up;
         let f = r * Vec3::Z - want.forward;
         for c in 0..3 {
-            visit(wk * p[c], Kind::Position(j, c), wk);
-            visit(wo * u[c], Kind::Axis(j, Vec3::Y, c), wo);
-            visit(wo * f[c], Kind::Axis(j, Vec3::Z, c), wo);
+            visit(wk * p[c]);
+            visit(wo * u[c]);
+            visit(wo * f[c]);
         }
     }
     for (side, hand) in [(0, Joint::LeftHand), (1, Joint::RightHand)] {
@@ -288,7 +477,7 @@ fn residuals(
             let wh = w.hands.sqrt();
             let d = g.position(hand) - target;
             for c in 0..3 {
-                visit(wh * d[c], Kind::Position(hand, c), wh);
+                visit(wh * d[c]);
             }
         }
     }
@@ -296,58 +485,13 @@ fn residuals(
         let wr = w.regularizer.sqrt();
         let d = pose.hips - prev.hips;
         for c in 0..3 {
-            visit(wr * d[c], Kind::Param(c), wr);
+            visit(wr * d[c]);
         }
         for j in 0..JOINT_COUNT {
             let d = log(prev.rotations[j].inverse() * pose.rotations[j]);
             for c in 0..3 {
-                visit(wr * d[c], Kind::Param(3 + 3 * j + c), wr);
+                visit(wr * d[c]);
             }
-        }
-    }
-}
-
-/// One Jacobian row (times its weight); returns the half-open index span it may touch.
-fn fill_row(
-    g: &GlobalPose,
-    axes: &[[Vec3; 3]; JOINT_COUNT],
-    kind: Kind,
-    scale: f32,
-    row: &mut [f64; PARAMS],
-) -> (usize, usize) {
-    let s = scale as f64;
-    match kind {
-        Kind::Param(i) => {
-            row[i] = s;
-            (i, i + 1)
-        }
-        Kind::Position(j, c) => {
-            row[c] = s;
-            let p = g.position(j);
-            let bits = chain(j);
-            for a in 0..JOINT_COUNT {
-                if bits & (1 << a) == 0 {
-                    continue;
-                }
-                let d = p - g.positions[a];
-                for (k, axis) in axes[a].iter().enumerate() {
-                    row[3 + 3 * a + k] = s * axis.cross(d)[c] as f64;
-                }
-            }
-            (0, 3 + 3 * (j.index() + 1))
-        }
-        Kind::Axis(j, local, c) => {
-            let v = g.rotations[j.index()] * local;
-            let bits = chain(j);
-            for a in 0..JOINT_COUNT {
-                if bits & (1 << a) == 0 {
-                    continue;
-                }
-                for (k, axis) in axes[a].iter().enumerate() {
-                    row[3 + 3 * a + k] = s * axis.cross(v)[c] as f64;
-                }
-            }
-            (3, 3 + 3 * (j.index() + 1))
         }
     }
 }
