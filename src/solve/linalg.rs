@@ -1,5 +1,5 @@
 //! Dense symmetric positive-definite solve (Cholesky) for the LM normal equations: 78 unknowns,
-//! row-major, buffers owned by the caller.
+//! row-major (lower triangle), buffers owned by the caller.
 
 /// Dot product with four independent accumulators, so the compiler can vectorise it (a
 /// single running sum is a dependency chain it may not reorder).
@@ -20,38 +20,89 @@ fn dot(x: &[f64], y: &[f64]) -> f64 {
     s
 }
 
-/// Solve `a · x = b` in place for a symmetric positive-definite `n × n` matrix `a` (row-major,
-/// overwritten by its Cholesky factor). `b` becomes `x`. Returns false if `a` is not positive
-/// definite (the caller raises the damping and tries again).
+/// Four dot products of rows `r0..r3` with `x` (over `x`'s length), sharing the loads of `x`.
+#[inline(always)]
+fn dot4(r0: &[f64], r1: &[f64], r2: &[f64], r3: &[f64], x: &[f64]) -> [f64; 4] {
+    let n = x.len();
+    let m = n & !3;
+    let (r0, r1, r2, r3) = (&r0[..n], &r1[..n], &r2[..n], &r3[..n]);
+    let mut a0 = [0.0f64; 4];
+    let mut a1 = [0.0f64; 4];
+    let mut a2 = [0.0f64; 4];
+    let mut a3 = [0.0f64; 4];
+    for ((((xc, c0), c1), c2), c3) in x[..m]
+        .chunks_exact(4)
+        .zip(r0[..m].chunks_exact(4))
+        .zip(r1[..m].chunks_exact(4))
+        .zip(r2[..m].chunks_exact(4))
+        .zip(r3[..m].chunks_exact(4))
+    {
+        for l in 0..4 {
+            a0[l] += c0[l] * xc[l];
+            a1[l] += c1[l] * xc[l];
+            a2[l] += c2[l] * xc[l];
+            a3[l] += c3[l] * xc[l];
+        }
+    }
+    let h = |a: [f64; 4]| (a[0] + a[1]) + (a[2] + a[3]);
+    let mut s = [h(a0), h(a1), h(a2), h(a3)];
+    for k in m..n {
+        let xv = x[k];
+        s[0] += r0[k] * xv;
+        s[1] += r1[k] * xv;
+        s[2] += r2[k] * xv;
+        s[3] += r3[k] * xv;
+    }
+    s
+}
+
+/// Solve `a · x = b` in place for a symmetric positive-definite `n × n` matrix `a` (row-major;
+/// only its lower triangle is read, and it is overwritten by its Cholesky factor). `b` becomes
+/// `x`. Returns false if `a` is not positive definite (the caller raises the damping and tries
+/// again).
 pub fn cholesky_solve(a: &mut [f64], b: &mut [f64], n: usize) -> bool {
-    debug_assert_eq!(a.len(), n * n);
-    debug_assert_eq!(b.len(), n);
+    assert_eq!(a.len(), n * n);
+    assert_eq!(b.len(), n);
     for j in 0..n {
-        let d = a[j * n + j] - dot(&a[j * n..j * n + j], &a[j * n..j * n + j]);
+        // Row j of L so far, and the rows below it whose column j this step computes.
+        let (head, tail) = a.split_at_mut((j + 1) * n);
+        let rj = &mut head[j * n..];
+        let d = rj[j] - dot(&rj[..j], &rj[..j]);
         if d <= 0.0 || !d.is_finite() {
             return false;
         }
         let d = d.sqrt();
-        a[j * n + j] = d;
-        for i in j + 1..n {
-            let s = a[i * n + j] - dot(&a[i * n..i * n + j], &a[j * n..j * n + j]);
-            a[i * n + j] = s / d;
+        rj[j] = d;
+        let inv = 1.0 / d;
+        let rj = &rj[..j];
+        // Four rows at a time share the loads of row j.
+        let mut quads = tail.chunks_exact_mut(4 * n);
+        for quad in &mut quads {
+            let (r0, rest) = quad.split_at_mut(n);
+            let (r1, rest) = rest.split_at_mut(n);
+            let (r2, r3) = rest.split_at_mut(n);
+            let s = dot4(r0, r1, r2, r3, rj);
+            r0[j] = (r0[j] - s[0]) * inv;
+            r1[j] = (r1[j] - s[1]) * inv;
+            r2[j] = (r2[j] - s[2]) * inv;
+            r3[j] = (r3[j] - s[3]) * inv;
+        }
+        for r in quads.into_remainder().chunks_exact_mut(n) {
+            r[j] = (r[j] - dot(&r[..j], rj)) * inv;
         }
     }
-    // L y = b, then Lᵀ x = y.
+    // L y = b, then Lᵀ x = y (both over rows of L).
     for i in 0..n {
-        let mut s = b[i];
-        for k in 0..i {
-            s -= a[i * n + k] * b[k];
-        }
-        b[i] = s / a[i * n + i];
+        let row = &a[i * n..i * n + i + 1];
+        b[i] = (b[i] - dot(&row[..i], &b[..i])) / row[i];
     }
     for i in (0..n).rev() {
-        let mut s = b[i];
-        for k in i + 1..n {
-            s -= a[k * n + i] * b[k];
+        let row = &a[i * n..i * n + i + 1];
+        let x = b[i] / row[i];
+        b[i] = x;
+        for (bk, &l) in b[..i].iter_mut().zip(&row[..i]) {
+            *bk -= l * x;
         }
-        b[i] = s / a[i * n + i];
     }
     true
 }
@@ -70,5 +121,51 @@ mod tests {
         let mut a = vec![1.0, 2.0, 2.0, 1.0];
         let mut b = vec![1.0, 1.0];
         assert!(!cholesky_solve(&mut a, &mut b, 2));
+    }
+
+    #[test]
+    fn solves_normal_equations_of_every_size_up_to_the_lm_system() {
+        // JᵀJ + damping from a pseudo-random J: the rows come four at a time and the dot
+        // products four lanes at a time, so cover every remainder.
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut rnd = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        };
+        for n in (1..=12).chain([77, 78, 79]) {
+            let rows = 2 * n + 3;
+            let j: Vec<f64> = (0..rows * n).map(|_| rnd()).collect();
+            let mut a = vec![0.0; n * n];
+            for r in 0..rows {
+                for p in 0..n {
+                    for q in 0..n {
+                        a[p * n + q] += j[r * n + p] * j[r * n + q];
+                    }
+                }
+            }
+            for i in 0..n {
+                a[i * n + i] += 1e-3;
+            }
+            let b: Vec<f64> = (0..n).map(|_| rnd()).collect();
+            // Only the lower triangle may be read: poison the upper one.
+            let mut f = a.clone();
+            for p in 0..n {
+                for q in p + 1..n {
+                    f[p * n + q] = f64::NAN;
+                }
+            }
+            let mut x = b.clone();
+            assert!(cholesky_solve(&mut f, &mut x, n), "n = {n}");
+            for i in 0..n {
+                let ax: f64 = (0..n).map(|k| a[i * n + k] * x[k]).sum();
+                assert!(
+                    (ax - b[i]).abs() < 1e-9,
+                    "n = {n} row {i}: {ax} vs {}",
+                    b[i]
+                );
+            }
+        }
     }
 }
