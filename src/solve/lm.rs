@@ -81,10 +81,20 @@ pub struct SolveReport {
 }
 
 /// Reusable solver state (normal equations, residuals, FK scratch).
+///
+/// Only the parameters on some key joint's chain are coupled (hips translation and the
+/// rotations of every joint but the three end joints HeadEnd, LeftHandEnd, RightHandEnd, which
+/// move nothing that is measured): their JᵀJ is dense (`SYS × SYS`, system indices) and solved by
+/// Cholesky. The others only meet the regulariser, so their JᵀJ is diagonal (`jtj_free`).
 pub struct Solver {
+    /// JᵀJ of the coupled parameters, lower triangle, system indices.
     jtj: Vec<f64>,
+    /// JᵀJ of the uncoupled parameters (diagonal), parameter indices; zero for coupled ones.
+    jtj_free: Vec<f64>,
+    /// Jᵀr, parameter indices.
     jtr: Vec<f64>,
     system: Vec<f64>,
+    rhs: Vec<f64>,
     delta: Vec<f64>,
     global: GlobalPose,
 }
@@ -92,9 +102,11 @@ pub struct Solver {
 impl Default for Solver {
     fn default() -> Self {
         Solver {
-            jtj: vec![0.0; PARAMS * PARAMS],
+            jtj: vec![0.0; SYS * SYS],
+            jtj_free: vec![0.0; PARAMS],
             jtr: vec![0.0; PARAMS],
-            system: vec![0.0; PARAMS * PARAMS],
+            system: vec![0.0; SYS * SYS],
+            rhs: vec![0.0; SYS],
             delta: vec![0.0; PARAMS],
             global: GlobalPose::default(),
         }
@@ -198,6 +210,45 @@ const KEY_COLUMNS: [([usize; MAX_COLS], usize); 15] = {
     out
 };
 
+/// Joints whose rotation moves some key joint (lie on a key joint's chain).
+const COUPLED_JOINTS: [bool; JOINT_COUNT] = {
+    let mut out = [false; JOINT_COUNT];
+    let mut i = 0;
+    while i < 15 {
+        let (chain, n) = KEY_CHAINS[i];
+        let mut s = 0;
+        while s < n {
+            out[chain[s]] = true;
+            s += 1;
+        }
+        i += 1;
+    }
+    out
+};
+
+/// Index of each parameter in the coupled system (`usize::MAX` for uncoupled ones), and the
+/// system's size. Order is kept, so the hips translation and every chain stay increasing.
+const SYS_INDEX_AND_SIZE: ([usize; PARAMS], usize) = {
+    let mut out = [usize::MAX; PARAMS];
+    let mut k = 0;
+    let mut p = 0;
+    while p < PARAMS {
+        if p < 3 || COUPLED_JOINTS[(p - 3) / 3] {
+            out[p] = k;
+            k += 1;
+        }
+        p += 1;
+    }
+    (out, k)
+};
+const SYS_INDEX: [usize; PARAMS] = SYS_INDEX_AND_SIZE.0;
+/// Unknowns of the dense Cholesky system (69 of the 78).
+const SYS: usize = SYS_INDEX_AND_SIZE.1;
+const _: () = assert!(
+    SYS == PARAMS - 9,
+    "only the three end joints' rotations are uncoupled"
+);
+
 /// Index of `j` in `KEY_JOINTS`.
 const fn key_slot(j: Joint) -> usize {
     let mut i = 0;
@@ -289,14 +340,15 @@ impl Block {
         }
     }
 
-    /// Add JᵀJ (lower triangle) and Jᵀr of the block's first `ncols` columns to the normal
-    /// equations, at the global indices `cols`.
+    /// Add JᵀJ (lower triangle, system indices) and Jᵀr (parameter indices) of the block's
+    /// columns to the normal equations; `cols` are the columns' parameter indices.
     fn accumulate(&self, cols: &[usize], jtj: &mut [f64], jtr: &mut [f64]) {
         for (p, &gp) in cols.iter().enumerate() {
             let cp = &self.jac[p];
             jtr[gp] += dot9(cp, &self.res);
+            let sp = SYS_INDEX[gp];
             for (q, &gq) in cols.iter().enumerate().skip(p) {
-                jtj[gq * PARAMS + gp] += dot9(cp, &self.jac[q]);
+                jtj[SYS_INDEX[gq] * SYS + sp] += dot9(cp, &self.jac[q]);
             }
         }
     }
@@ -347,15 +399,25 @@ impl Solver {
             for _ in 0..8 {
                 // Only the lower triangle is read by the factorisation.
                 self.system.copy_from_slice(&self.jtj);
-                for i in 0..PARAMS {
-                    self.system[i * PARAMS + i] += lambda * self.jtj[i * PARAMS + i] + 1e-9;
+                for i in 0..SYS {
+                    self.system[i * SYS + i] += lambda * self.jtj[i * SYS + i] + 1e-9;
                 }
-                for i in 0..PARAMS {
-                    self.delta[i] = -self.jtr[i];
+                for (i, &k) in SYS_INDEX.iter().enumerate() {
+                    if k != usize::MAX {
+                        self.rhs[k] = -self.jtr[i];
+                    }
                 }
-                if !cholesky_solve(&mut self.system, &mut self.delta, PARAMS) {
+                if !cholesky_solve(&mut self.system, &mut self.rhs, SYS) {
                     lambda *= 10.0;
                     continue;
+                }
+                for (i, &k) in SYS_INDEX.iter().enumerate() {
+                    self.delta[i] = if k != usize::MAX {
+                        self.rhs[k]
+                    } else {
+                        let d = self.jtj_free[i];
+                        -self.jtr[i] / (d + (lambda * d + 1e-9))
+                    };
                 }
                 let mut trial = *pose;
                 apply(&mut trial, &self.delta, s.step as f64);
@@ -406,9 +468,10 @@ impl Solver {
     /// from those dense blocks.
     fn linearize(&mut self, pose: &Pose, t: &Targets, w: &Weights) {
         self.jtj.iter_mut().for_each(|x| *x = 0.0);
+        self.jtj_free.iter_mut().for_each(|x| *x = 0.0);
         self.jtr.iter_mut().for_each(|x| *x = 0.0);
         let g = &self.global;
-        let (jtj, jtr) = (&mut self.jtj, &mut self.jtr);
+        let (jtj, jtj_free, jtr) = (&mut self.jtj, &mut self.jtj_free, &mut self.jtr);
         // World rotation axes of every joint, once per linearisation (columns of its matrix).
         let axes: [[Vec3; 3]; JOINT_COUNT] = std::array::from_fn(|a| {
             let m = glam::Mat3::from_quat(g.rotations[a]);
@@ -438,7 +501,10 @@ impl Solver {
             let wr = w.regularizer.sqrt();
             let s = wr as f64;
             let mut add = |i: usize, r: f32| {
-                jtj[i * PARAMS + i] += s * s;
+                match SYS_INDEX[i] {
+                    usize::MAX => jtj_free[i] += s * s,
+                    k => jtj[k * SYS + k] += s * s,
+                }
                 jtr[i] += s * (wr * r) as f64;
             };
             let d = pose.hips - prev.hips;
@@ -602,6 +668,43 @@ mod tests {
             moved.distance(hand) < 0.02,
             "hand {moved} target {hand} {r:?}"
         );
+    }
+
+    #[test]
+    fn uncoupled_end_joints_follow_only_the_regularizer() {
+        // HeadEnd/LeftHandEnd/RightHandEnd rotations move nothing measured: they stay put
+        // without a previous pose and are pulled toward it with one.
+        let skel = Skeleton::default();
+        let truth = target_pose(&skel);
+        let key = key_of(&skel, &truth);
+        let mut start = truth;
+        for j in [Joint::HeadEnd, Joint::LeftHandEnd, Joint::RightHandEnd] {
+            start.rotations[j.index()] = Quat::from_rotation_x(0.5);
+        }
+        let angle =
+            |p: &Pose, j: Joint| p.rotations[j.index()].angle_between(truth.rotations[j.index()]);
+        for previous in [None, Some(&truth)] {
+            let mut pose = start;
+            Solver::default().solve(
+                &skel,
+                &mut pose,
+                &Targets {
+                    key: &key,
+                    hands: [None; 2],
+                    previous,
+                },
+                &Weights::default(),
+                &LmSettings::default(),
+            );
+            for j in [Joint::HeadEnd, Joint::LeftHandEnd, Joint::RightHandEnd] {
+                let (before, after) = (angle(&start, j), angle(&pose, j));
+                if previous.is_none() {
+                    assert!((after - before).abs() < 1e-5, "{j:?} {before} → {after}");
+                } else {
+                    assert!(after < 0.5 * before, "{j:?} {before} → {after}");
+                }
+            }
+        }
     }
 
     #[test]
