@@ -1,8 +1,10 @@
-//! Whole-body LM (paper settings: ≤ 15 iterations, tolerance 0.3, step 0.7) on one core.
+//! Whole-body LM (paper settings: ≤ 15 iterations, tolerance 0.3, step 0.7) on one core, and
+//! its dense Cholesky alone.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use glam::{Quat, Vec3};
 use interfacerays::skeleton::{Joint, Skeleton};
+use interfacerays::solve::linalg::cholesky_solve;
 use interfacerays::solve::{LmSettings, Solver, Targets, Weights};
 use std::hint::black_box;
 
@@ -44,5 +46,37 @@ fn lm(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, lm);
+/// The factorisation alone, at the size of the LM's coupled system (69 unknowns), on a JᵀJ-like
+/// matrix: the solve's largest share (one per LM iteration).
+fn cholesky(c: &mut Criterion) {
+    let n = 69;
+    let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+    let mut rnd = move || {
+        seed ^= seed << 13;
+        seed ^= seed >> 7;
+        seed ^= seed << 17;
+        (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+    };
+    let rows = 3 * n;
+    let j: Vec<f64> = (0..rows * n).map(|_| rnd()).collect();
+    let mut a = vec![0.0; n * n];
+    for r in 0..rows {
+        for p in 0..n {
+            for q in 0..n {
+                a[p * n + q] += j[r * n + p] * j[r * n + q];
+            }
+        }
+    }
+    let b: Vec<f64> = (0..n).map(|_| rnd()).collect();
+    let (mut f, mut x) = (a.clone(), b.clone());
+    c.bench_function("lm/cholesky_69", |bench| {
+        bench.iter(|| {
+            f.copy_from_slice(&a);
+            x.copy_from_slice(&b);
+            black_box(cholesky_solve(black_box(&mut f), &mut x, n))
+        })
+    });
+}
+
+criterion_group!(benches, lm, cholesky);
 criterion_main!(benches);
