@@ -1,5 +1,5 @@
 //! `retarget`: move a clip recorded against one scene onto another (DESIGN §1), offline.
-//! BVH (any mapped rig) or our JSON clip in; BVH on the canonical skeleton (and JSON) out;
+//! BVH (any mapped rig) or our JSON clip in; BVH on the input rig (canonical for JSON) out;
 //! optional renders of source | retargeted frames. Nothing is written unless every frame
 //! retargets.
 
@@ -31,7 +31,7 @@ pub struct Args {
     /// Scene to retarget onto.
     #[arg(long)]
     pub target_scene: String,
-    /// Output BVH (canonical skeleton, centimetres).
+    /// Output BVH: the input's own rig for BVH input, else the canonical skeleton (centimetres).
     #[arg(long)]
     pub out: PathBuf,
     /// Also write the result as a JSON clip.
@@ -74,8 +74,16 @@ pub struct Args {
     pub quiet: bool,
 }
 
-/// The source clip as canonical poses, its fps and character height.
-fn read_clip(a: &Args) -> anyhow::Result<(Vec<Pose>, f32, f32)> {
+/// What is needed to write the result back onto the input BVH rig.
+struct SourceRig {
+    file: bvh::BvhFile,
+    import: BvhImport,
+    map: crate::skeleton::JointMap,
+    correction: [glam::Quat; crate::skeleton::JOINT_COUNT],
+}
+
+/// The source clip as canonical poses, its fps and character height (+ the rig for BVH input).
+fn read_clip(a: &Args) -> anyhow::Result<(Vec<Pose>, f32, f32, Option<SourceRig>)> {
     let path = &a.source_clip;
     let text = std::fs::read_to_string(path).with_context(|| path.display().to_string())?;
     let is_json = path
@@ -83,7 +91,7 @@ fn read_clip(a: &Args) -> anyhow::Result<(Vec<Pose>, f32, f32)> {
         .is_some_and(|e| e.eq_ignore_ascii_case("json"));
     if is_json {
         let clip = crate::motion::json::read(&text).with_context(|| path.display().to_string())?;
-        return Ok((clip.poses, clip.fps, clip.skeleton.height));
+        return Ok((clip.poses, clip.fps, clip.skeleton.height, None));
     }
     let name = path.display().to_string();
     let file = bvh::parse(&name, &text)?;
@@ -106,7 +114,15 @@ fn read_clip(a: &Args) -> anyhow::Result<(Vec<Pose>, f32, f32)> {
         .map_err(|e| anyhow::anyhow!("{name}: {e}"))?;
     let poses = clip.to_canonical_poses(&map);
     let height = file.bind_height(a.bvh_z_up) * import.scale;
-    Ok((poses, file.fps(), height))
+    let correction = clip.rest_correction(&map);
+    let fps = file.fps();
+    let rig = SourceRig {
+        file,
+        import,
+        map,
+        correction,
+    };
+    Ok((poses, fps, height, Some(rig)))
 }
 
 fn parse_pairs(items: &[String], flag: &str) -> anyhow::Result<HashMap<String, String>> {
@@ -127,7 +143,7 @@ fn write_atomic(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
 }
 
 pub fn run(a: Args) -> anyhow::Result<()> {
-    let (poses, fps, measured) = read_clip(&a)?;
+    let (poses, fps, measured, rig) = read_clip(&a)?;
     let height = a.height.unwrap_or(if (1.0..=2.5).contains(&measured) {
         measured
     } else {
@@ -162,7 +178,22 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     let skeleton = Skeleton::new(height);
     let result: Vec<Pose> = out.iter().map(|o| o.pose).collect();
     let mut bvh_bytes = Vec::new();
-    bvh::write_canonical(&skeleton, fps, &result, &mut bvh_bytes, 100.0)?;
+    match &rig {
+        // BVH in: the same rig out (names, hierarchy, OFFSETs, channels), so DCC tools re-use it.
+        Some(r) => {
+            let globals: Vec<GlobalPose> = out.iter().map(|o| o.global).collect();
+            crate::motion::rig::onto_source_rig(
+                &r.file,
+                &r.import,
+                &r.map,
+                &r.correction,
+                &globals,
+                fps,
+            )?
+            .write(&mut bvh_bytes)?;
+        }
+        None => bvh::write_canonical(&skeleton, fps, &result, &mut bvh_bytes, 100.0)?,
+    }
     let mut json_bytes = Vec::new();
     if a.json.is_some() {
         crate::motion::json::write(&skeleton, fps, &result, &mut json_bytes)?;
@@ -190,7 +221,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     });
     let n = out.len() as f64 / 1000.0;
     println!(
-        "{}: {} frames at {fps} FPS onto {} ({} backend, variant {}); per frame: sensing {:.2} ms, inference {:.2} ms, solve {:.2} ms",
+        "{}: {} frames at {fps:.2} FPS onto {} ({} backend, variant {}); per frame: sensing {:.2} ms, inference {:.2} ms, solve {:.2} ms",
         a.out.display(),
         out.len(),
         a.target_scene,

@@ -107,6 +107,35 @@ fn init_once(backend: &Backend) -> Result<(), String> {
     }
 }
 
+/// The `OrtApi` table of the ONNX Runtime library at `path` (the library stays loaded).
+fn native_api(path: &Path) -> Result<ort::sys::OrtApi, String> {
+    let at = || path.display().to_string();
+    // SAFETY: loading ONNX Runtime runs its initialisers, which have no preconditions; the symbol
+    // has the C signature ONNX Runtime documents, and the returned table is copied out before the
+    // library handle is leaked (never unloaded, so its function pointers stay valid).
+    unsafe {
+        let lib = libloading::Library::new(path).map_err(|e| format!("cannot load {}: {e}", at()))?;
+        let get: libloading::Symbol<unsafe extern "C" fn() -> *const ort::sys::OrtApiBase> = lib
+            .get(b"OrtGetApiBase")
+            .map_err(|e| format!("{}: not ONNX Runtime ({e})", at()))?;
+        let base = get();
+        if base.is_null() {
+            return Err(format!("{}: OrtGetApiBase returned null", at()));
+        }
+        let api = ((*base).GetApi)(ort::sys::ORT_API_VERSION);
+        if api.is_null() {
+            return Err(format!(
+                "{}: does not offer ONNX Runtime API version {} (use onnxruntime 1.31)",
+                at(),
+                ort::sys::ORT_API_VERSION
+            ));
+        }
+        let table = std::ptr::read(api);
+        std::mem::forget(lib);
+        Ok(table)
+    }
+}
+
 /// A decoder input, by the name the training package exports (`ModelConfig.input_names`).
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Input {
