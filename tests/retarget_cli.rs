@@ -151,3 +151,51 @@ fn bad_input_exits_non_zero_and_writes_nothing() {
     assert!(!r.status.success() && String::from_utf8_lossy(&r.stderr).contains("junk.bvh"));
     assert!(!out.exists());
 }
+
+/// Native ONNX Runtime (the container's backend) against the embedded tract backend on the same
+/// clip: both run, and the retargeted hips agree to 1 cm. Needs IR_ORT_DYLIB (`.ci/run` sets it
+/// to the wheel's libonnxruntime.so.1.31.1); without it the test says so and passes only when
+/// IR_REQUIRE_ORT is unset.
+#[test]
+fn onnxruntime_backend_matches_tract() {
+    let Ok(dylib) = std::env::var("IR_ORT_DYLIB") else {
+        assert!(
+            std::env::var_os("IR_REQUIRE_ORT").is_none(),
+            "IR_REQUIRE_ORT is set but IR_ORT_DYLIB is not"
+        );
+        eprintln!("skipped: set IR_ORT_DYLIB to libonnxruntime.so.1.31.1 to compare backends");
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let (src_bvh, src_glb) = synth_clip(dir.path(), "chair", "5", "src");
+    let run = |backend: &str| {
+        let out = dir.path().join(format!("{backend}.bvh")).display().to_string();
+        let json = dir.path().join(format!("{backend}.json"));
+        ok(&[
+            "retarget", "--source-clip", &src_bvh, "--source-scene", &src_glb, "--target-scene", &src_glb,
+            "--out", &out, "--json", json.to_str().unwrap(), "--backend", backend, "--ort-dylib", &dylib, "--quiet",
+        ]);
+        let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap();
+        v
+    };
+    let (a, b) = (run("tract"), run("onnxruntime"));
+    let hips = |v: &serde_json::Value| -> Vec<[f64; 3]> {
+        v["frames"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|f| {
+                let h = &f["hips"];
+                [h[0].as_f64().unwrap(), h[1].as_f64().unwrap(), h[2].as_f64().unwrap()]
+            })
+            .collect()
+    };
+    let (ha, hb) = (hips(&a), hips(&b));
+    assert_eq!(ha.len(), hb.len());
+    let worst = ha
+        .iter()
+        .zip(&hb)
+        .map(|(p, q)| ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt())
+        .fold(0.0, f64::max);
+    assert!(worst < 0.01, "hips differ by up to {worst} m between backends");
+}

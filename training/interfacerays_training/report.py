@@ -31,10 +31,11 @@ MASKED_EFFECTORS = [2, 3, 4, 5]  # right hand, left hand, right foot, left foot
 
 
 @torch.no_grad()
-def test_metrics(data: Path, run: Path, max_frames: int | None = None, batch: int = 512) -> dict:
+def test_metrics(data: Path, run: Path, max_frames: int | None = None, batch: int = 512,
+                 keypose_ckpt: Path | None = None) -> dict:
     out: dict = {}
     iiw_ck = latest_checkpoint(run / "iiw")
-    kp_ck = latest_checkpoint(run / "keypose")
+    kp_ck = keypose_ckpt or latest_checkpoint(run / "keypose")
     iiw_dec = load_generator(iiw_ck).decoder.eval() if iiw_ck else None
     kp_dec = load_generator(kp_ck).decoder.eval() if kp_ck else None
     test = Dataset(data, "test")
@@ -141,8 +142,9 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--png", type=Path, default=None)
     ap.add_argument("--json", type=Path, default=None)
     ap.add_argument("--max-frames", type=int, default=None)
+    ap.add_argument("--keypose-ckpt", type=Path, default=None, help="a key-pose checkpoint other than the run's latest")
     args = ap.parse_args(argv)
-    m = test_metrics(args.data, args.run, args.max_frames)
+    m = test_metrics(args.data, args.run, args.max_frames, keypose_ckpt=args.keypose_ckpt)
     if args.png:
         loss_plot({k: [(s, l) for s, l, _, _ in m.get(f"{k}_history", [])] for k in ("iiw", "keypose")}, args.png)
     summary = {k: v for k, v in m.items() if not k.endswith("_history")}
