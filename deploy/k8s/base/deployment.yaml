@@ -1,0 +1,115 @@
+---
+apiVersion: apps/v1
+kind: Deployment
+metadata:
+  name: interfacerays
+spec:
+  # No `replicas`: the HorizontalPodAutoscaler owns the count (an applied value would reset it).
+  revisionHistoryLimit: 5
+  strategy:
+    type: RollingUpdate
+    rollingUpdate:
+      maxSurge: 1
+      maxUnavailable: 0
+  selector:
+    matchLabels:
+      app.kubernetes.io/name: interfacerays
+      app.kubernetes.io/component: retargeter
+  template:
+    metadata:
+      annotations:
+        prometheus.io/scrape: "true"
+        prometheus.io/port: "8080"
+        prometheus.io/path: /metrics
+    spec:
+      automountServiceAccountToken: false
+      # SIGTERM drain: the pod leaves the Service endpoints, preStop waits for the load balancers
+      # to notice (5 s), then the server stops accepting, answers every frame it already received
+      # and exits. 45 s covers the preStop wait plus the server's drain with a margin.
+      terminationGracePeriodSeconds: 45
+      securityContext:
+        runAsNonRoot: true
+        runAsUser: 10001
+        runAsGroup: 10001
+        fsGroup: 10001
+        seccompProfile:
+          type: RuntimeDefault
+      topologySpreadConstraints:
+        - maxSkew: 1
+          topologyKey: kubernetes.io/hostname
+          whenUnsatisfiable: ScheduleAnyway
+          labelSelector:
+            matchLabels:
+              app.kubernetes.io/name: interfacerays
+              app.kubernetes.io/component: retargeter
+      containers:
+        - name: interfacerays
+          image: interfacerays
+          imagePullPolicy: IfNotPresent
+          args: ["serve"]
+          ports:
+            - name: http
+              containerPort: 8080
+              protocol: TCP
+            - name: grpc
+              containerPort: 50051
+              protocol: TCP
+          envFrom:
+            - configMapRef:
+                name: interfacerays
+          env:
+            # Optional API key for both transports: create the Secret to turn auth on, e.g.
+            #   kubectl create secret generic interfacerays-api-key --from-literal=api-key=...
+            - name: IR_API_KEY
+              valueFrom:
+                secretKeyRef:
+                  name: interfacerays-api-key
+                  key: api-key
+                  optional: true
+          # Model loading happens before /healthz answers: allow up to 60 s for it.
+          startupProbe:
+            httpGet:
+              path: /healthz
+              port: http
+            periodSeconds: 2
+            failureThreshold: 30
+          livenessProbe:
+            httpGet:
+              path: /healthz
+              port: http
+            periodSeconds: 10
+            timeoutSeconds: 2
+            failureThreshold: 3
+          # /readyz is ready once the models are loaded, and not ready while draining or shedding.
+          readinessProbe:
+            httpGet:
+              path: /readyz
+              port: http
+            periodSeconds: 5
+            timeoutSeconds: 2
+            failureThreshold: 2
+          lifecycle:
+            preStop:
+              exec:
+                command: ["sleep", "5"]
+          # Requests drive the HPA (CPU utilisation is measured against them). Inference and the
+          # LM solve are CPU-bound; the limit keeps a replica's latency predictable.
+          resources:
+            requests:
+              cpu: "1"
+              memory: 1Gi
+            limits:
+              cpu: "2"
+              memory: 2Gi
+          securityContext:
+            allowPrivilegeEscalation: false
+            readOnlyRootFilesystem: true
+            capabilities:
+              drop: ["ALL"]
+          volumeMounts:
+            - name: tmp
+              mountPath: /tmp
+      volumes:
+        - name: tmp
+          emptyDir:
+            sizeLimit: 64Mi

@@ -1,0 +1,39 @@
+---
+# InterFaceRays kustomize base (rendered by `kubectl kustomize deploy/k8s`, which points here).
+# `kubectl apply -k deploy/k8s` applies it to the current namespace;
+# deploy/k8s/overlays/production is an example overlay on top of it.
+apiVersion: kustomize.config.k8s.io/v1beta1
+kind: Kustomization
+
+# Added to every object and to the pod template. The selectors are written out in each file
+# (app.kubernetes.io/name + component) and are not touched here: selectors are immutable.
+labels:
+  - pairs:
+      app.kubernetes.io/name: interfacerays
+      app.kubernetes.io/component: retargeter
+      app.kubernetes.io/part-of: interfacerays
+    includeSelectors: false
+    includeTemplates: true
+
+resources:
+  - deployment.yaml
+  - service.yaml
+  - hpa.yaml
+  - pdb.yaml
+
+# Server settings: the env fallbacks of `interfacerays serve` (see its --help).
+# The generated name carries a content hash, so editing a value rolls the Deployment.
+configMapGenerator:
+  - name: interfacerays
+    literals:
+      - IR_BACKEND=onnxruntime
+      - IR_MODELS=/opt/interfacerays/models
+      - ORT_DYLIB_PATH=/opt/onnxruntime/lib/libonnxruntime.so.1.31.1
+      - IR_HTTP_ADDR=0.0.0.0:8080
+      - IR_GRPC_ADDR=0.0.0.0:50051
+      - IR_LOG=json
+
+images:
+  - name: interfacerays
+    newName: interfacerays
+    newTag: "0.1.0"

@@ -1,0 +1,12 @@
+---
+# At most one replica down at a time for voluntary disruptions (node drains, upgrades).
+apiVersion: policy/v1
+kind: PodDisruptionBudget
+metadata:
+  name: interfacerays
+spec:
+  maxUnavailable: 1
+  selector:
+    matchLabels:
+      app.kubernetes.io/name: interfacerays
+      app.kubernetes.io/component: retargeter
