@@ -49,13 +49,9 @@ ARG ORT_VERSION
 LABEL org.opencontainers.image.title="interfacerays" \
       org.opencontainers.image.description="Human-furniture interaction motion retargeting service (gRPC + HTTP)"
 
-# libonnxruntime needs libstdc++ beyond glibc and libgcc_s (which the base image has).
-# Debian package versions are not pinned: a point release drops the old ones from the mirror.
-# hadolint ignore=DL3008
-RUN apt-get update \
- && apt-get install -y --no-install-recommends libstdc++6 \
- && rm -rf /var/lib/apt/lists/* \
- && groupadd --system --gid 10001 interfacerays \
+# Beyond glibc, libonnxruntime needs libstdc++ and libgcc_s, which debian-slim already has (apt
+# itself links them): nothing to install. The check below fails the build if that ever changes.
+RUN groupadd --system --gid 10001 interfacerays \
  && useradd --system --uid 10001 --gid 10001 --no-create-home --home-dir /nonexistent \
         --shell /usr/sbin/nologin interfacerays
 
@@ -64,6 +60,13 @@ COPY --from=ort /out/LICENSE /out/ThirdPartyNotices.txt /opt/onnxruntime/
 COPY --from=build /out/interfacerays /usr/local/bin/interfacerays
 COPY assets/models/ /opt/interfacerays/models/
 COPY --chmod=0755 deploy/docker/healthcheck.sh /usr/local/bin/interfacerays-healthcheck
+
+# Every shared library of the binary and of libonnxruntime resolves, and the binary runs.
+RUN for f in /usr/local/bin/interfacerays /opt/onnxruntime/lib/libonnxruntime.so.${ORT_VERSION}; do \
+        ldd "$f" > /tmp/ldd.txt && if grep "not found" /tmp/ldd.txt; then echo "$f: missing libraries" >&2; exit 1; fi; \
+    done \
+ && rm /tmp/ldd.txt \
+ && /usr/local/bin/interfacerays --version
 
 # Fallbacks for the `serve` flags (see `interfacerays serve --help`); flags or `docker run -e`
 # override them. IR_API_KEY, IR_TLS_CERT and IR_TLS_KEY stay unset: pass them at run time (secrets,

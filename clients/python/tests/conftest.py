@@ -3,6 +3,8 @@
 The binary is $INTERFACERAYS_BIN, else the newest of target/{release,debug}/interfacerays
 (under $CARGO_TARGET_DIR when set). Without one the tests are skipped, saying so, unless
 IR_REQUIRE_SERVER=1 (CI: .ci/ops-checks), where a missing binary or model folder fails.
+The server runs the tract backend unless IR_TEST_BACKEND=onnxruntime (with IR_TEST_ORT_DYLIB
+naming libonnxruntime); the caller's other IR_* variables are not passed on.
 """
 
 from __future__ import annotations
@@ -130,6 +132,9 @@ def server(binary, tmp_path_factory) -> Server:
         "--grpc-addr",
         f"127.0.0.1:{grpc_port}",
     ]
+    # The container's setup: ONNX Runtime from the wheel (IR_TEST_BACKEND=onnxruntime).
+    if os.environ.get("IR_TEST_ORT_DYLIB"):
+        cmd += ["--ort-dylib", os.environ["IR_TEST_ORT_DYLIB"]]
     with open(log_path, "w") as log:
         proc = subprocess.Popen(cmd, stdout=log, stderr=subprocess.STDOUT, env=env)
     srv = Server(proc, f"127.0.0.1:{grpc_port}", f"http://127.0.0.1:{http_port}", log_path)
