@@ -112,3 +112,13 @@ def test_skipped_frame_index_names_the_field(server, clip):
     assert "frame.index" in rc.field_violations(err), rc.describe_error(err)
     assert "frame.index" in rc.describe_error(err)
     assert server.get("/healthz")[0] == 200
+
+
+def test_ghz_data_file_replays_against_the_server(server):
+    """deploy/ghz/retarget-data.json, sent as ghz sends it: started, then every frame answered."""
+    from test_client_protocol import ghz_messages
+
+    msgs = ghz_messages()
+    with rc.RetargetClient(server.grpc) as client:
+        res = client.retarget(msgs[0].start, (m.frame for m in msgs[1:]))
+    check_frames(res.frames, len(msgs) - 1)

@@ -8,11 +8,13 @@ test_client.py.
 
 from __future__ import annotations
 
+import json
+import os
 from concurrent import futures
 
 import grpc
 import pytest
-from google.protobuf import any_pb2
+from google.protobuf import any_pb2, json_format
 from google.rpc import code_pb2, error_details_pb2, status_pb2
 from grpc_status import rpc_status
 
@@ -20,6 +22,7 @@ import bvh
 import retarget_client as rc
 
 pb = rc.pb
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))
 
 BVH = """HIERARCHY
 ROOT Hips
@@ -135,3 +138,23 @@ def test_bad_request_details_are_decoded(stand_in):
     assert e.value.code() == grpc.StatusCode.INVALID_ARGUMENT
     assert rc.field_violations(e.value) == ["frame.index"]
     assert "field frame.index: expected 1, got 2" in rc.describe_error(e.value)
+
+
+GHZ_DATA = os.path.join(REPO, "deploy", "ghz", "retarget-data.json")
+
+
+def ghz_messages():
+    """deploy/ghz/retarget-data.json as RetargetRequest messages (fails on drift from the proto)."""
+    with open(GHZ_DATA, encoding="utf-8") as f:
+        return [json_format.ParseDict(m, pb.RetargetRequest()) for m in json.load(f)]
+
+
+def test_ghz_data_file_follows_the_stream_protocol():
+    msgs = ghz_messages()
+    kinds = [m.WhichOneof("message") for m in msgs]
+    assert kinds[0] == "start" and set(kinds[1:]) == {"frame"}
+    assert [m.frame.index for m in msgs[1:]] == list(range(len(msgs) - 1))
+    start = msgs[0].start
+    assert start.source.WhichOneof("scene") == "upload" and start.target.WhichOneof("scene") == "upload"
+    n = len(start.skeleton.joint_names)
+    assert n > 0 and all(len(m.frame.joints) == n for m in msgs[1:])
