@@ -13,10 +13,8 @@ services:
     image: interfacerays:dev
     command: ["serve"]
     environment:
-      # The image's defaults, spelled out; every one is a `serve` flag fallback.
+      # `serve` flag fallbacks (the image sets these too, plus IR_MODELS and ORT_DYLIB_PATH).
       IR_BACKEND: onnxruntime
-      IR_MODELS: /opt/interfacerays/models
-      ORT_DYLIB_PATH: /opt/onnxruntime/lib/libonnxruntime.so.1.31.1
       IR_HTTP_ADDR: 0.0.0.0:8080
       IR_GRPC_ADDR: 0.0.0.0:50051
       IR_LOG: ${IR_LOG:-text}

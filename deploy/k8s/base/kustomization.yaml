@@ -21,14 +21,13 @@ resources:
   - hpa.yaml
   - pdb.yaml
 
-# Server settings: the env fallbacks of `interfacerays serve` (see its --help).
+# Server settings: the env fallbacks of `interfacerays serve` (see its --help). The model
+# folder (IR_MODELS) and libonnxruntime (ORT_DYLIB_PATH) come with the image and stay its own.
 # The generated name carries a content hash, so editing a value rolls the Deployment.
 configMapGenerator:
   - name: interfacerays
     literals:
       - IR_BACKEND=onnxruntime
-      - IR_MODELS=/opt/interfacerays/models
-      - ORT_DYLIB_PATH=/opt/onnxruntime/lib/libonnxruntime.so.1.31.1
       - IR_HTTP_ADDR=0.0.0.0:8080
       - IR_GRPC_ADDR=0.0.0.0:50051
       - IR_LOG=json
