@@ -18,6 +18,7 @@ services:
       IR_HTTP_ADDR: 0.0.0.0:8080
       IR_GRPC_ADDR: 0.0.0.0:50051
       IR_LOG: ${IR_LOG:-text}
+      IR_DRAIN_GRACE: 20s
     # Secrets and local overrides (IR_API_KEY=..., IR_TLS_CERT=...): copy
     # interfacerays.env.example to interfacerays.env (git-ignored) and edit it.
     env_file:
@@ -33,7 +34,8 @@ services:
       timeout: 3s
       start_period: 30s
       retries: 3
-    # SIGTERM drains (answers every frame already received); give it time before SIGKILL.
+    # SIGTERM drains (answers every frame already received, lets live streams go on for
+    # IR_DRAIN_GRACE); give it that long and a margin before SIGKILL.
     stop_signal: SIGTERM
     stop_grace_period: 30s
     read_only: true

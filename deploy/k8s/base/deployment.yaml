@@ -25,7 +25,8 @@ spec:
       automountServiceAccountToken: false
       # SIGTERM drain: the pod leaves the Service endpoints, preStop waits for the load balancers
       # to notice (5 s), then the server stops accepting, answers every frame it already received
-      # and exits. 45 s covers the preStop wait plus the server's drain with a margin.
+      # and exits. 45 s covers the preStop wait plus the server's drain (IR_DRAIN_GRACE, 20 s)
+      # with a margin.
       terminationGracePeriodSeconds: 45
       securityContext:
         runAsNonRoot: true

@@ -31,6 +31,9 @@ configMapGenerator:
       - IR_HTTP_ADDR=0.0.0.0:8080
       - IR_GRPC_ADDR=0.0.0.0:50051
       - IR_LOG=json
+      # SIGTERM drain: live streams get this long; keep terminationGracePeriodSeconds (45 s in
+      # deployment.yaml) above it plus the 5 s preStop wait.
+      - IR_DRAIN_GRACE=20s
 
 images:
   - name: interfacerays
