@@ -4,10 +4,12 @@
 //! The core (`skeleton`, `scene`, `sensing`) is pure and synchronous; pictures live in `render`.
 
 pub mod cli;
+pub mod infer;
 pub mod motion;
 pub mod render;
 pub mod scene;
 pub mod sensing;
+pub mod server;
 pub mod skeleton;
 pub mod solve;
 pub mod synth;

@@ -1,0 +1,88 @@
+//! Server settings: what `serve`'s flags fill in (DESIGN §6, issue 6 item 6).
+
+use crate::infer::batcher::BatchConfig;
+use crate::scene::SceneLimits;
+use std::net::SocketAddr;
+use std::path::PathBuf;
+use std::time::Duration;
+
+/// PEM certificate chain and private key for TLS on both listeners.
+#[derive(Clone, Debug)]
+pub struct TlsFiles {
+    pub cert: PathBuf,
+    pub key: PathBuf,
+}
+
+/// Log line format.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Default, clap::ValueEnum)]
+pub enum LogFormat {
+    /// One JSON object per line (span fields such as `session` included).
+    #[default]
+    Json,
+    /// Human-readable lines.
+    Text,
+}
+
+#[derive(Clone, Debug)]
+pub struct ServerConfig {
+    pub http_addr: SocketAddr,
+    pub grpc_addr: SocketAddr,
+    /// Required on every request except probes, metrics and the API description.
+    pub api_key: Option<String>,
+    pub tls: Option<TlsFiles>,
+    /// Open Retarget streams at most; the next is RESOURCE_EXHAUSTED.
+    pub max_sessions: usize,
+    /// Unary requests (both transports) in flight at most; the next is shed.
+    pub max_requests: usize,
+    /// Whole-request deadline of unary calls (PutScene, RetargetClip, REST).
+    pub request_timeout: Duration,
+    /// Deadline of one streamed frame, from receipt to response.
+    pub frame_timeout: Duration,
+    /// A stream with no message for this long is ended (DEADLINE_EXCEEDED).
+    pub idle_timeout: Duration,
+    /// Largest gRPC message and HTTP body, in bytes.
+    pub max_message_bytes: usize,
+    /// Most frames in one RetargetClip / POST /v1/retarget.
+    pub max_clip_frames: usize,
+    pub scene_cache_bytes: u64,
+    pub scene_limits: SceneLimits,
+    pub batch: BatchConfig,
+    /// Threads for sensing and solving (the per-frame CPU work outside inference).
+    pub compute_threads: usize,
+    pub max_connection_age: Duration,
+    pub max_connection_age_grace: Duration,
+    pub keepalive_interval: Duration,
+    pub keepalive_timeout: Duration,
+    /// After SIGTERM: how long live streams may continue before they are ended.
+    pub drain_grace: Duration,
+    /// Retry-After sent with load-shedding refusals.
+    pub retry_after: Duration,
+}
+
+impl Default for ServerConfig {
+    fn default() -> Self {
+        ServerConfig {
+            http_addr: "0.0.0.0:8080".parse().expect("literal address"),
+            grpc_addr: "0.0.0.0:50051".parse().expect("literal address"),
+            api_key: None,
+            tls: None,
+            max_sessions: 256,
+            max_requests: 64,
+            request_timeout: Duration::from_secs(120),
+            frame_timeout: Duration::from_secs(10),
+            idle_timeout: Duration::from_secs(120),
+            max_message_bytes: 64 << 20,
+            max_clip_frames: 100_000,
+            scene_cache_bytes: 1 << 30,
+            scene_limits: SceneLimits::default(),
+            batch: BatchConfig::default(),
+            compute_threads: std::thread::available_parallelism().map_or(2, |n| n.get()),
+            max_connection_age: Duration::from_secs(600),
+            max_connection_age_grace: Duration::from_secs(30),
+            keepalive_interval: Duration::from_secs(30),
+            keepalive_timeout: Duration::from_secs(10),
+            drain_grace: Duration::from_secs(20),
+            retry_after: Duration::from_secs(1),
+        }
+    }
+}

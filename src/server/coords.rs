@@ -1,0 +1,188 @@
+//! Client coordinate systems (proto `CoordinateSystem`) and their conversion to and from the
+//! server's frame: metres, +Y up, right-handed, a character facing +Z with its left on +X (glTF).
+//!
+//! A client frame maps onto the server frame by `p_server = s · M · p_client`, with M an
+//! orthogonal axis map and s metres per client unit. A rotation R becomes `M R Mᵀ`; for a
+//! quaternion (v, w) that is `(det M · M v, w)` (a mirror reverses the sense of rotation).
+//! Pure functions; no allocation.
+
+use glam::{Mat3, Quat, Vec3};
+
+/// Where a client's numbers come from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash)]
+pub enum CoordinateSystem {
+    /// Metres, +Y up, right-handed, forward +Z (the server's own frame).
+    #[default]
+    Gltf,
+    /// Metres, +Y up, left-handed, forward +Z, right +X.
+    Unity,
+    /// Centimetres, +Z up, left-handed, forward +X, right +Y.
+    Unreal,
+}
+
+/// Metres per Unreal unit (centimetres).
+const UNREAL_METRES_PER_UNIT: f32 = 0.01;
+
+impl CoordinateSystem {
+    pub const fn name(self) -> &'static str {
+        match self {
+            CoordinateSystem::Gltf => "GLTF",
+            CoordinateSystem::Unity => "UNITY",
+            CoordinateSystem::Unreal => "UNREAL",
+        }
+    }
+
+    /// The axis map M (columns: the server images of the client's x, y, z axes).
+    fn axes(self) -> Mat3 {
+        match self {
+            CoordinateSystem::Gltf => Mat3::IDENTITY,
+            // Unity right (+X) is the character's right: server −X.
+            CoordinateSystem::Unity => Mat3::from_cols(Vec3::NEG_X, Vec3::Y, Vec3::Z),
+            // Unreal forward X → server +Z, right Y → server −X, up Z → server +Y.
+            CoordinateSystem::Unreal => Mat3::from_cols(Vec3::Z, Vec3::NEG_X, Vec3::Y),
+        }
+    }
+
+    /// Metres per client length unit.
+    pub fn unit(self) -> f32 {
+        match self {
+            CoordinateSystem::Gltf | CoordinateSystem::Unity => 1.0,
+            CoordinateSystem::Unreal => UNREAL_METRES_PER_UNIT,
+        }
+    }
+
+    /// The conversion client → server.
+    pub fn to_server(self) -> Conversion {
+        Conversion::new(self.axes(), self.unit())
+    }
+
+    /// The conversion server → client.
+    pub fn from_server(self) -> Conversion {
+        Conversion::new(self.axes().transpose(), 1.0 / self.unit())
+    }
+}
+
+/// One direction of a coordinate-system change.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Conversion {
+    axes: Mat3,
+    scale: f32,
+    /// det(axes): −1 for a mirror.
+    det: f32,
+    identity: bool,
+}
+
+impl Conversion {
+    fn new(axes: Mat3, scale: f32) -> Conversion {
+        Conversion {
+            axes,
+            scale,
+            det: axes.determinant().signum(),
+            identity: axes == Mat3::IDENTITY && scale == 1.0,
+        }
+    }
+
+    /// A position (scaled to the other unit).
+    #[inline]
+    pub fn point(&self, p: Vec3) -> Vec3 {
+        if self.identity {
+            p
+        } else {
+            self.axes * p * self.scale
+        }
+    }
+
+    /// A direction (not scaled).
+    #[inline]
+    pub fn vector(&self, v: Vec3) -> Vec3 {
+        if self.identity { v } else { self.axes * v }
+    }
+
+    /// A rotation: `M R Mᵀ` as a quaternion.
+    #[inline]
+    pub fn rotation(&self, q: Quat) -> Quat {
+        if self.identity {
+            return q;
+        }
+        let v = self.axes * Vec3::new(q.x, q.y, q.z) * self.det;
+        Quat::from_xyzw(v.x, v.y, v.z, q.w)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    const ALL: [CoordinateSystem; 3] = [
+        CoordinateSystem::Gltf,
+        CoordinateSystem::Unity,
+        CoordinateSystem::Unreal,
+    ];
+
+    fn close(a: Vec3, b: Vec3) -> bool {
+        (a - b).length() < 1e-5
+    }
+
+    #[test]
+    fn unity_mirrors_x() {
+        let c = CoordinateSystem::Unity.to_server();
+        assert_eq!(c.point(Vec3::new(1.0, 2.0, 3.0)), Vec3::new(-1.0, 2.0, 3.0));
+        // A Unity yaw of +90° about +Y turns forward (+Z) toward Unity right (+X), which is
+        // the server's −X: a server yaw of −90°.
+        let q = Quat::from_rotation_y(90f32.to_radians());
+        let s = c.rotation(q);
+        assert!(close(s * Vec3::Z, Vec3::NEG_X), "{:?}", s * Vec3::Z);
+    }
+
+    #[test]
+    fn unreal_is_centimetres_z_up_x_forward() {
+        let c = CoordinateSystem::Unreal.to_server();
+        // 100 cm up is 1 m up; 100 cm forward is 1 m along +Z; 100 cm right is 1 m along −X.
+        assert!(close(c.point(Vec3::new(0.0, 0.0, 100.0)), Vec3::Y));
+        assert!(close(c.point(Vec3::new(100.0, 0.0, 0.0)), Vec3::Z));
+        assert!(close(c.point(Vec3::new(0.0, 100.0, 0.0)), Vec3::NEG_X));
+        // Unreal yaw is about +Z (up); positive yaw turns forward (+X) toward right (+Y).
+        let s = c.rotation(Quat::from_rotation_z(90f32.to_radians()));
+        assert!(close(s * Vec3::Z, Vec3::NEG_X), "{:?}", s * Vec3::Z);
+    }
+
+    #[test]
+    fn rotations_conjugate_by_the_axis_map() {
+        // For every system: converting R then applying it to a converted vector equals
+        // converting the rotated vector (M R Mᵀ · M v = M R v), with rotation-only scale.
+        let q = Quat::from_euler(glam::EulerRot::ZXY, 0.3, -1.1, 2.0);
+        let v = Vec3::new(0.2, -0.7, 1.3);
+        for cs in ALL {
+            let c = cs.to_server();
+            let lhs = c.rotation(q) * c.vector(v);
+            let rhs = c.vector(q * v);
+            assert!(close(lhs, rhs), "{cs:?}: {lhs} vs {rhs}");
+            assert!((c.rotation(q).length() - 1.0).abs() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn round_trips() {
+        let q = Quat::from_euler(glam::EulerRot::XYZ, 0.5, 0.25, -0.75);
+        let p = Vec3::new(12.0, -3.5, 80.0);
+        for cs in ALL {
+            let (to, from) = (cs.to_server(), cs.from_server());
+            assert!(close(from.point(to.point(p)), p), "{cs:?}");
+            let back = from.rotation(to.rotation(q));
+            assert!(back.dot(q).abs() > 1.0 - 1e-6, "{cs:?}");
+        }
+    }
+
+    #[test]
+    fn composition_is_kept() {
+        // Converting a product is the product of the conversions (local rotations stay local).
+        let a = Quat::from_rotation_x(0.4);
+        let b = Quat::from_rotation_y(-1.2);
+        for cs in ALL {
+            let c = cs.to_server();
+            let lhs = c.rotation(a * b);
+            let rhs = c.rotation(a) * c.rotation(b);
+            assert!(lhs.dot(rhs).abs() > 1.0 - 1e-6, "{cs:?}");
+        }
+    }
+}
