@@ -24,6 +24,10 @@ enum Command {
     Synth(cli::synth::Args),
     /// Make one synthesized clip: BVH (+ JSON, the furniture as GLB, a contact sheet).
     SynthClip(cli::synth_clip::Args),
+    /// Run the gRPC + HTTP retargeting service until SIGTERM, then drain.
+    Serve(Box<cli::serve::Args>),
+    /// Load-test a running server: N streams at F FPS for T s; per-frame latency percentiles.
+    Load(cli::load::Args),
 }
 
 fn main() -> std::process::ExitCode {
@@ -33,6 +37,8 @@ fn main() -> std::process::ExitCode {
         Command::Render(a) => cli::render::run(a),
         Command::Synth(a) => cli::synth::run(a),
         Command::SynthClip(a) => cli::synth_clip::run(a),
+        Command::Serve(a) => cli::serve::run(*a),
+        Command::Load(a) => cli::load::run(a),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

@@ -1,9 +1,11 @@
 //! Command handlers behind the binary's subcommands. Each subcommand file owns its clap
 //! arguments and its `run`; `scene_args` and `pose_args` hold what they share.
 
+pub mod load;
 pub mod pose_args;
 pub mod rays;
 pub mod render;
 pub mod scene_args;
+pub mod serve;
 pub mod synth;
 pub mod synth_clip;

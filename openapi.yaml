@@ -1,0 +1,475 @@
+openapi: 3.1.0
+info:
+  title: InterFaceRays retargeting service
+  description: 'Retargets human-furniture interaction motion onto new furniture. The streaming API is gRPC (interfacerays.v1.Retargeter, proto/interfacerays/v1/retargeter.proto); this HTTP API serves scenes, whole clips, info, probes and metrics. Errors are application/problem+json naming the field. With an API key configured, send `Authorization: Bearer <key>` or `X-Api-Key: <key>` (probes, metrics and this document are exempt).'
+  license:
+    name: see repository
+  version: v1
+paths:
+  /healthz:
+    get:
+      tags: []
+      summary: 'Liveness: the process answers.'
+      operationId: healthz
+      responses:
+        '200':
+          description: Alive
+          content:
+            text/plain:
+              schema:
+                type: string
+  /metrics:
+    get:
+      tags: []
+      summary: Prometheus metrics (OpenMetrics text).
+      operationId: metrics
+      responses:
+        '200':
+          description: OpenMetrics text
+          content:
+            application/openmetrics-text: {}
+  /openapi.yaml:
+    get:
+      tags: []
+      summary: This API's OpenAPI description.
+      operationId: openapi_yaml
+      responses:
+        '200':
+          description: OpenAPI 3 YAML
+          content:
+            application/yaml: {}
+  /readyz:
+    get:
+      tags: []
+      summary: 'Readiness: 200 while serving, 503 once draining.'
+      operationId: readyz
+      responses:
+        '200':
+          description: Ready
+          content:
+            text/plain:
+              schema:
+                type: string
+        '503':
+          description: Draining
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+  /v1/info:
+    get:
+      tags: []
+      summary: Model versions, backend and limits.
+      operationId: info
+      responses:
+        '200':
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/Info'
+  /v1/retarget:
+    post:
+      tags: []
+      summary: |-
+        Retarget a whole clip: JSON frames (the motion JSON format) or BVH in; JSON or BVH out by
+        `Accept` (`application/json`, default, or `application/x-bvh`).
+      operationId: retarget
+      parameters:
+      - name: source
+        in: query
+        description: Source scene id (from `POST /v1/scenes`).
+        required: true
+        schema:
+          type: string
+      - name: target
+        in: query
+        description: Target scene id.
+        required: true
+        schema:
+          type: string
+      - name: label_rules
+        in: query
+        description: Label remapping rules, e.g. `desk=board,chair=null`.
+        required: false
+        schema:
+          type: string
+      - name: seed
+        in: query
+        description: 'Seed for sampled latents; absent: deterministic (z = 0).'
+        required: false
+        schema:
+          type: integer
+          format: int64
+          minimum: 0
+      - name: height
+        in: query
+        description: Character height in metres (JSON clips carry their own; default 1.8).
+        required: false
+        schema:
+          type: number
+          format: float
+      - name: bvh_unit
+        in: query
+        description: 'BVH length unit: `cm` (default), `m`, or `fit` (scale to `height`).'
+        required: false
+        schema:
+          type: string
+      - name: bvh_up
+        in: query
+        description: 'BVH up axis: `y` (default) or `z`.'
+        required: false
+        schema:
+          type: string
+      requestBody:
+        description: 'The source clip: motion JSON (canonical poses) or a BVH file of any supported rig'
+        content:
+          application/json: {}
+          application/x-bvh: {}
+          text/plain: {}
+      responses:
+        '200':
+          description: The retargeted clip (canonical skeleton), one frame per input frame
+          content:
+            application/json: {}
+            application/x-bvh: {}
+        '400':
+          description: Malformed request (the field names what)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '404':
+          description: 'Unknown scene id: upload it again'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '422':
+          description: The target scene cannot serve the source's contacts
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: Overloaded or shutting down (see Retry-After)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+  /v1/scenes:
+    post:
+      tags: []
+      summary: 'Upload a furniture scene (idempotent: the same furniture always gets the same id).'
+      operationId: put_scene
+      parameters:
+      - name: unit_scale
+        in: query
+        description: Metres per file unit (default 1).
+        required: false
+        schema:
+          type: number
+          format: float
+      - name: up_axis
+        in: query
+        description: 'Up axis of the file: `y` (default) or `z`.'
+        required: false
+        schema:
+          type: string
+      - name: label
+        in: query
+        description: Label for nodes that name none (chair, desk, bed, board, ground).
+        required: false
+        schema:
+          type: string
+      requestBody:
+        description: A GLB, a glTF with embedded buffers, an OBJ, or a mesh JSON document
+        content:
+          application/json:
+            schema:
+              $ref: '#/components/schemas/MeshDocument'
+          model/gltf+json: {}
+          model/gltf-binary: {}
+          model/obj: {}
+        required: true
+      responses:
+        '200':
+          description: Already cached
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/PutSceneResponse'
+        '201':
+          description: Built and cached
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/PutSceneResponse'
+        '400':
+          description: Malformed scene (the field names the part)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Over the size limits
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+  /v1/scenes/{id}:
+    get:
+      tags: []
+      summary: A cached scene's summary.
+      operationId: get_scene
+      parameters:
+      - name: id
+        in: path
+        description: Scene content id (64 hex digits)
+        required: true
+        schema:
+          type: string
+      responses:
+        '200':
+          description: Cached
+          content:
+            application/json:
+              schema:
+                $ref: '#/components/schemas/SceneSummary'
+        '404':
+          description: 'Not cached here: upload it again'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+components:
+  schemas:
+    Info:
+      type: object
+      description: Model and server information.
+      required:
+      - version
+      - model_variant
+      - backend
+      - models
+      - limits
+      - coordinate_systems
+      - sessions_active
+      - uptime_s
+      properties:
+        backend:
+          type: string
+          description: Inference backend (`tract`, `onnxruntime`).
+        coordinate_systems:
+          type: array
+          items:
+            type: string
+          description: Coordinate systems a Retarget stream may use.
+        limits:
+          $ref: '#/components/schemas/Limits'
+        model_variant:
+          type: string
+          description: Model variant (e.g. `ours`).
+        models:
+          description: Decoder details (names, versions, hashes) as the model loader reports them.
+        sessions_active:
+          type: integer
+          minimum: 0
+        uptime_s:
+          type: number
+          format: double
+        version:
+          type: string
+          description: Server version (crate version).
+    Limits:
+      type: object
+      description: Server limits, as `GET /v1/info` reports them.
+      required:
+      - max_sessions
+      - max_requests
+      - max_message_bytes
+      - max_clip_frames
+      - max_scene_bytes
+      - max_scene_triangles
+      - scene_cache_bytes
+      - max_batch
+      - request_timeout_ms
+      - frame_timeout_ms
+      - idle_timeout_ms
+      properties:
+        frame_timeout_ms:
+          type: integer
+          format: int64
+          minimum: 0
+        idle_timeout_ms:
+          type: integer
+          format: int64
+          minimum: 0
+        max_batch:
+          type: integer
+          minimum: 0
+        max_clip_frames:
+          type: integer
+          minimum: 0
+        max_message_bytes:
+          type: integer
+          minimum: 0
+        max_requests:
+          type: integer
+          minimum: 0
+        max_scene_bytes:
+          type: integer
+          format: int64
+          minimum: 0
+        max_scene_triangles:
+          type: integer
+          minimum: 0
+        max_sessions:
+          type: integer
+          minimum: 0
+        request_timeout_ms:
+          type: integer
+          format: int64
+          minimum: 0
+        scene_cache_bytes:
+          type: integer
+          format: int64
+          minimum: 0
+    MeshDocument:
+      type: object
+      description: 'Inline meshes (`application/json` without a glTF `asset`): metres, Y up.'
+      required:
+      - meshes
+      properties:
+        meshes:
+          type: array
+          items:
+            $ref: '#/components/schemas/MeshJson'
+      additionalProperties: false
+    MeshJson:
+      type: object
+      required:
+      - label
+      - positions
+      - triangles
+      properties:
+        label:
+          type: string
+          description: chair, desk, bed, board or ground.
+        name:
+          type: string
+        positions:
+          type: array
+          items:
+            type: array
+            items:
+              type: number
+              format: float
+        triangles:
+          type: array
+          items:
+            type: array
+            items:
+              type: integer
+              format: int32
+              minimum: 0
+      additionalProperties: false
+    Problem:
+      type: object
+      description: RFC 9457 problem details, with the extension member `field`.
+      required:
+      - type
+      - title
+      - status
+      - detail
+      - code
+      properties:
+        code:
+          type: string
+          description: The matching gRPC status code name (`INVALID_ARGUMENT`, ...).
+        detail:
+          type: string
+          description: What went wrong, naming the field.
+        field:
+          type:
+          - string
+          - 'null'
+          description: The request field at fault (JSON pointer-like path), when one is.
+        status:
+          type: integer
+          format: int32
+          description: The HTTP status code.
+          minimum: 0
+        title:
+          type: string
+          description: Short summary of the problem type.
+        type:
+          type: string
+          description: A URI naming the problem type.
+    PutSceneResponse:
+      type: object
+      description: Response of `POST /v1/scenes`.
+      required:
+      - id
+      - cached
+      - scene
+      properties:
+        cached:
+          type: boolean
+          description: True when the scene was already cached.
+        id:
+          type: string
+          description: 'Content id: use it as `source` / `target`.'
+        scene:
+          $ref: '#/components/schemas/SceneSummary'
+    SceneSummary:
+      type: object
+      description: What a scene is, for clients (`GET /v1/scenes/{id}`, `PutSceneResponse.info`).
+      required:
+      - id
+      - meshes
+      - triangles
+      - degenerate_skipped
+      - primitives_skipped
+      - labels
+      - bytes
+      properties:
+        bounds_max:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: float
+        bounds_min:
+          type:
+          - array
+          - 'null'
+          items:
+            type: number
+            format: float
+          description: Furniture bounding box (metres, glTF frame); absent for an empty scene.
+        bytes:
+          type: integer
+          format: int64
+          description: Estimated bytes the scene holds in the cache.
+          minimum: 0
+        degenerate_skipped:
+          type: integer
+          minimum: 0
+        id:
+          type: string
+          description: Content id (hex SHA-256 of the canonical triangles and labels).
+        labels:
+          type: array
+          items:
+            type: string
+          description: Furniture labels present (ground is always implied).
+        meshes:
+          type: integer
+          minimum: 0
+        primitives_skipped:
+          type: integer
+          minimum: 0
+        triangles:
+          type: integer
+          minimum: 0

@@ -1,0 +1,358 @@
+//! The gRPC transport (tonic): `interfacerays.v1.Retargeter`. One `retarget::Session` per
+//! stream, owned by the stream's task; frames are answered one by one, in order.
+
+use super::error::{ApiError, ErrorKind};
+use super::proto::{self, retargeter_server::Retargeter};
+use super::wire::{self, FrameDecoder};
+use super::{AppState, SessionGuard};
+use crate::retarget::{Session, SessionConfig};
+use std::pin::Pin;
+use std::sync::Arc;
+use std::time::Instant;
+use tokio::sync::mpsc;
+use tokio_stream::wrappers::ReceiverStream;
+use tonic::{Request, Response, Status, Streaming};
+use tracing::Instrument;
+
+/// Responses buffered per stream before the stream task waits for the client to read.
+const STREAM_BUFFER: usize = 16;
+
+pub struct GrpcService {
+    state: Arc<AppState>,
+}
+
+impl GrpcService {
+    pub fn new(state: Arc<AppState>) -> GrpcService {
+        GrpcService { state }
+    }
+}
+
+type ResponseStream =
+    Pin<Box<dyn tokio_stream::Stream<Item = Result<proto::RetargetResponse, Status>> + Send>>;
+
+/// A checked start message: the session's config, its frame decoder and acknowledgement.
+pub struct Opened {
+    pub cfg: SessionConfig,
+    pub decoder: FrameDecoder,
+    pub started: proto::SessionStarted,
+    pub to_client: super::coords::Conversion,
+}
+
+/// Validate a start message and resolve its scenes.
+pub async fn open(
+    state: &AppState,
+    s: &proto::RetargetStart,
+    field: &str,
+    session_id: &str,
+) -> Result<Opened, ApiError> {
+    let coords =
+        wire::coordinate_system(s.coordinate_system, &format!("{field}.coordinate_system"))?;
+    let decoder = FrameDecoder::new(s.skeleton.as_ref(), coords, &format!("{field}.skeleton"))?;
+    let source = wire::scene(&state.cache, s.source.as_ref(), &format!("{field}.source")).await?;
+    let target = wire::scene(&state.cache, s.target.as_ref(), &format!("{field}.target")).await?;
+    let cfg = wire::session_config(
+        source.clone(),
+        target.clone(),
+        s.fps,
+        s.options.as_ref(),
+        field,
+    )?;
+    let info = state.engine.info();
+    Ok(Opened {
+        cfg,
+        decoder,
+        started: proto::SessionStarted {
+            session_id: session_id.to_string(),
+            source_scene_id: source.id().to_string(),
+            target_scene_id: target.id().to_string(),
+            model_variant: info.variant.clone(),
+            backend: info.backend.to_string(),
+            joint_names: crate::skeleton::Joint::NAMES
+                .iter()
+                .map(|s| s.to_string())
+                .collect(),
+        },
+        to_client: coords.from_server(),
+    })
+}
+
+#[tonic::async_trait]
+impl Retargeter for GrpcService {
+    async fn put_scene(
+        &self,
+        req: Request<proto::PutSceneRequest>,
+    ) -> Result<Response<proto::PutSceneResponse>, Status> {
+        let st = &self.state;
+        let result = async {
+            let up = req
+                .get_ref()
+                .scene
+                .as_ref()
+                .ok_or_else(|| ApiError::invalid("scene", "missing"))?;
+            let upload = wire::upload(up, "scene")?;
+            let (scene, cached) = st.cache.put(upload, "scene").await?;
+            Ok::<_, ApiError>(proto::PutSceneResponse {
+                id: scene.id().to_string(),
+                info: Some(super::scene_info(&scene)),
+                cached,
+            })
+        }
+        .await;
+        result.map(Response::new).map_err(|e| st.status(e))
+    }
+
+    type RetargetStream = ResponseStream;
+
+    async fn retarget(
+        &self,
+        req: Request<Streaming<proto::RetargetRequest>>,
+    ) -> Result<Response<Self::RetargetStream>, Status> {
+        let st = self.state.clone();
+        let guard = st.open_session().map_err(|e| st.status(e))?;
+        let inbound = req.into_inner();
+        let (tx, rx) = mpsc::channel(STREAM_BUFFER);
+        let span = tracing::info_span!("session", session = %guard.id, transport = "grpc");
+        tokio::spawn(run_stream(st, guard, inbound, tx).instrument(span));
+        Ok(Response::new(Box::pin(ReceiverStream::new(rx))))
+    }
+
+    async fn retarget_clip(
+        &self,
+        req: Request<proto::RetargetClipRequest>,
+    ) -> Result<Response<proto::RetargetClipResponse>, Status> {
+        let st = self.state.clone();
+        let id = super::new_session_id();
+        let span = tracing::info_span!("clip", session = %id, transport = "grpc");
+        let result = clip(&st, req.into_inner(), &id).instrument(span).await;
+        result.map(Response::new).map_err(|e| st.status(e))
+    }
+}
+
+async fn clip(
+    st: &Arc<AppState>,
+    req: proto::RetargetClipRequest,
+    id: &str,
+) -> Result<proto::RetargetClipResponse, ApiError> {
+    let start = req
+        .start
+        .as_ref()
+        .ok_or_else(|| ApiError::invalid("start", "missing"))?;
+    if req.frames.is_empty() {
+        return Err(ApiError::invalid("frames", "at least one frame is needed"));
+    }
+    if req.frames.len() > st.cfg.max_clip_frames {
+        return Err(ApiError::new(
+            ErrorKind::ResourceExhausted,
+            format!(
+                "{} frames is over the limit of {} per clip: stream them with Retarget",
+                req.frames.len(),
+                st.cfg.max_clip_frames
+            ),
+        )
+        .with_field("frames"));
+    }
+    let Opened {
+        cfg,
+        mut decoder,
+        started,
+        to_client,
+    } = open(st, start, "start", id).await?;
+    let mut poses = Vec::with_capacity(req.frames.len());
+    for (i, f) in req.frames.iter().enumerate() {
+        let field = format!("frames[{i}]");
+        if f.index != i as u64 {
+            return Err(ApiError::invalid(
+                format!("{field}.index"),
+                format!("expected {i}, got {}", f.index),
+            ));
+        }
+        poses.push(decoder.decode(&f.joints, &field)?);
+    }
+    let outputs = super::run_clip(st, cfg, poses, super::ErrorContext::GrpcClip).await?;
+    let frames = outputs
+        .iter()
+        .map(|o| wire::encode_frame(o, &to_client, super::times_of(o)))
+        .collect();
+    Ok(proto::RetargetClipResponse {
+        session: Some(started),
+        frames,
+    })
+}
+
+/// Why a stream's loop ended.
+enum End {
+    /// The client half-closed after its last frame: end with OK.
+    ClientDone,
+    /// The client went away (reset, disconnect) or stopped reading.
+    ClientGone,
+    /// Drain grace is over: every received frame was answered.
+    Drained,
+    Error(ApiError),
+}
+
+async fn run_stream(
+    st: Arc<AppState>,
+    guard: SessionGuard,
+    mut inbound: Streaming<proto::RetargetRequest>,
+    tx: mpsc::Sender<Result<proto::RetargetResponse, Status>>,
+) {
+    let mut stop = st.drain.stop_streams();
+    let idle = st.cfg.idle_timeout;
+    let end = async {
+        // The first message: `start`.
+        let first = tokio::select! {
+            m = tokio::time::timeout(idle, inbound.message()) => m,
+            _ = stop.wait_for(|s| *s) => return End::Drained,
+        };
+        let start = match first {
+            Err(_) => {
+                return End::Error(ApiError::new(
+                    ErrorKind::DeadlineExceeded,
+                    format!("no `start` message within {idle:?}"),
+                ));
+            }
+            Ok(Err(_)) => return End::ClientGone,
+            Ok(Ok(None)) => return End::ClientDone,
+            Ok(Ok(Some(proto::RetargetRequest {
+                message: Some(proto::retarget_request::Message::Start(s)),
+            }))) => s,
+            Ok(Ok(Some(_))) => {
+                return End::Error(ApiError::invalid(
+                    "start",
+                    "the first message of a stream must be `start`",
+                ));
+            }
+        };
+        let opened = match open(&st, &start, "start", &guard.id).await {
+            Ok(o) => o,
+            Err(e) => return End::Error(e),
+        };
+        let Opened {
+            cfg,
+            mut decoder,
+            started,
+            to_client,
+        } = opened;
+        let session = match Session::new(cfg, st.engine.info()) {
+            Ok(s) => s,
+            Err(e) => return End::Error(super::retarget_error(&e, super::ErrorContext::Stream)),
+        };
+        tracing::info!(
+            source = %started.source_scene_id,
+            target = %started.target_scene_id,
+            "session started"
+        );
+        let msg = proto::RetargetResponse {
+            message: Some(proto::retarget_response::Message::Started(started)),
+        };
+        if tx.send(Ok(msg)).await.is_err() {
+            return End::ClientGone;
+        }
+        let mut session = Some(session);
+        let mut expected: u64 = 0;
+        loop {
+            let next = tokio::select! {
+                biased;
+                _ = stop.wait_for(|s| *s) => return End::Drained,
+                m = tokio::time::timeout(idle, inbound.message()) => m,
+            };
+            let frame = match next {
+                Err(_) => {
+                    return End::Error(ApiError::new(
+                        ErrorKind::DeadlineExceeded,
+                        format!("no frame for {idle:?}; the session is closed"),
+                    ));
+                }
+                Ok(Err(_)) => return End::ClientGone,
+                Ok(Ok(None)) => return End::ClientDone,
+                Ok(Ok(Some(proto::RetargetRequest {
+                    message: Some(proto::retarget_request::Message::Frame(f)),
+                }))) => f,
+                Ok(Ok(Some(proto::RetargetRequest {
+                    message: Some(proto::retarget_request::Message::Start(_)),
+                }))) => {
+                    return End::Error(ApiError::invalid(
+                        "start",
+                        "only the first message of a stream may be `start`",
+                    ));
+                }
+                Ok(Ok(Some(_))) => {
+                    return End::Error(ApiError::invalid("frame", "empty message: set `frame`"));
+                }
+            };
+            let received = Instant::now();
+            if frame.index != expected {
+                let what = if frame.index < expected {
+                    "repeated or out of order"
+                } else {
+                    "frames were skipped"
+                };
+                return End::Error(ApiError::invalid(
+                    "frame.index",
+                    format!("expected {expected}, got {} ({what})", frame.index),
+                ));
+            }
+            let pose = match decoder.decode(&frame.joints, "frame") {
+                Ok(p) => p,
+                Err(e) => return End::Error(e),
+            };
+            let Some(s) = session.take() else {
+                return End::Error(ApiError::internal("session lost"));
+            };
+            let step = tokio::time::timeout(st.cfg.frame_timeout, st.engine.step(s, pose)).await;
+            let (s, result) = match step {
+                Ok(r) => r,
+                Err(_) => {
+                    return End::Error(ApiError::new(
+                        ErrorKind::DeadlineExceeded,
+                        format!(
+                            "frame {expected} took longer than {:?}; the session is closed",
+                            st.cfg.frame_timeout
+                        ),
+                    ));
+                }
+            };
+            session = s;
+            let (out, mut times) = match result {
+                Ok(r) => r,
+                Err(mut e) => {
+                    if e.message.starts_with("frame") || e.field.is_some() {
+                        return End::Error(e);
+                    }
+                    e.message = format!("frame {expected}: {}", e.message);
+                    return End::Error(e);
+                }
+            };
+            times.total = received.elapsed();
+            st.record_frame("grpc", &times);
+            let mut encoded = wire::encode_frame(&out, &to_client, times);
+            encoded.index = frame.index;
+            let msg = proto::RetargetResponse {
+                message: Some(proto::retarget_response::Message::Frame(encoded)),
+            };
+            if tx.send(Ok(msg)).await.is_err() {
+                return End::ClientGone;
+            }
+            expected += 1;
+        }
+    }
+    .await;
+    match end {
+        End::ClientDone => tracing::info!("session ended by the client"),
+        End::ClientGone => tracing::info!("client went away; session freed"),
+        End::Drained => {
+            tracing::info!("session ended by drain");
+            let e = ApiError::new(
+                ErrorKind::Unavailable,
+                "server is shutting down: every frame received was answered; reconnect and continue",
+            );
+            st.metrics.error("grpc", e.grpc_code());
+            let _ = tx.send(Err(e.to_status())).await;
+        }
+        End::Error(e) => {
+            tracing::info!(error = %e, "session ended by an error");
+            let _ = tx.send(Err(st.status(e))).await;
+        }
+    }
+    drop(guard);
+}

@@ -1,0 +1,654 @@
+//! The HTTP transport (axum): scene upload and lookup, whole-clip retargeting with JSON or BVH
+//! in and out, model info, probes, Prometheus metrics and the OpenAPI description. Errors are
+//! `application/problem+json` naming the field. The OpenAPI document is generated from these
+//! handlers (utoipa); `openapi.yaml` at the repository root is checked against it by a test.
+
+use super::AppState;
+use super::cache::{SceneSummary, Upload};
+use super::error::{ApiError, ErrorKind, Problem};
+use super::layers;
+use crate::motion::bvh::{self, BvhImport};
+use crate::motion::clip::MotionClip;
+use crate::scene::import::{Format, ImportOptions, UpAxis};
+use crate::scene::{Label, Mesh};
+use crate::skeleton::{DEFAULT_HEIGHT, Pose, Skeleton};
+use axum::Json;
+use axum::body::Bytes;
+use axum::extract::{DefaultBodyLimit, Path, Query, Request, State};
+use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
+use axum::middleware::{self, Next};
+use axum::response::{IntoResponse, Response};
+use axum::routing::{get, post};
+use serde::{Deserialize, Serialize};
+use std::sync::Arc;
+use tracing::Instrument;
+use utoipa::{IntoParams, OpenApi, ToSchema};
+
+type St = State<Arc<AppState>>;
+
+/// Paths that bypass auth and shedding: probes, metrics, the API description.
+fn http_exempt(path: &str) -> bool {
+    matches!(path, "/healthz" | "/readyz" | "/metrics" | "/openapi.yaml")
+}
+
+/// The router with its layers (outermost first: trace, auth, shed, deadline, body limit).
+pub fn router(state: Arc<AppState>) -> axum::Router {
+    let cfg = &state.cfg;
+    let stack = tower::ServiceBuilder::new()
+        .layer(
+            tower_http::trace::TraceLayer::new_for_http().make_span_with(
+                |req: &axum::http::Request<axum::body::Body>| {
+                    tracing::info_span!(
+                        "http",
+                        method = %req.method(),
+                        path = %req.uri().path(),
+                        session = %super::new_session_id(),
+                    )
+                },
+            ),
+        )
+        .layer(layers::AuthLayer::new(
+            cfg.api_key.clone(),
+            http_exempt,
+            layers::reject_http,
+        ))
+        .layer(layers::ShedLayer::new(
+            cfg.max_requests,
+            cfg.retry_after,
+            http_exempt,
+            layers::reject_http,
+            state.metrics.clone(),
+            "http",
+        ));
+    axum::Router::new()
+        .route("/v1/scenes", post(put_scene))
+        .route("/v1/scenes/{id}", get(get_scene))
+        .route("/v1/retarget", post(retarget))
+        .route("/v1/info", get(info))
+        .route("/healthz", get(healthz))
+        .route("/readyz", get(readyz))
+        .route("/metrics", get(metrics))
+        .route("/openapi.yaml", get(openapi_yaml))
+        .fallback(not_found)
+        .layer(middleware::from_fn_with_state(state.clone(), deadline))
+        .layer(DefaultBodyLimit::max(cfg.max_message_bytes))
+        .layer(stack)
+        .with_state(state)
+}
+
+/// Whole-request deadline, as problem+json.
+async fn deadline(State(st): St, req: Request, next: Next) -> Response {
+    let limit = st.cfg.request_timeout;
+    match tokio::time::timeout(limit, next.run(req)).await {
+        Ok(r) => r,
+        Err(_) => ApiError::new(
+            ErrorKind::DeadlineExceeded,
+            format!("request took longer than {limit:?}"),
+        )
+        .into_response(),
+    }
+}
+
+async fn not_found() -> ApiError {
+    ApiError::new(ErrorKind::NotFound, "no such route: see /openapi.yaml")
+}
+
+fn count(st: &AppState, e: ApiError) -> ApiError {
+    st.metrics.error("http", e.grpc_code());
+    e
+}
+
+#[derive(Debug, Deserialize, IntoParams)]
+#[into_params(parameter_in = Query)]
+pub struct SceneParams {
+    /// Metres per file unit (default 1).
+    unit_scale: Option<f32>,
+    /// Up axis of the file: `y` (default) or `z`.
+    up_axis: Option<String>,
+    /// Label for nodes that name none (chair, desk, bed, board, ground).
+    label: Option<String>,
+}
+
+/// Response of `POST /v1/scenes`.
+#[derive(Debug, Serialize, ToSchema)]
+pub struct PutSceneResponse {
+    /// Content id: use it as `source` / `target`.
+    pub id: String,
+    /// True when the scene was already cached.
+    pub cached: bool,
+    pub scene: SceneSummary,
+}
+
+/// Inline meshes (`application/json` without a glTF `asset`): metres, Y up.
+#[derive(Debug, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct MeshDocument {
+    pub meshes: Vec<MeshJson>,
+}
+
+#[derive(Debug, Deserialize, ToSchema)]
+#[serde(deny_unknown_fields)]
+pub struct MeshJson {
+    #[serde(default)]
+    pub name: String,
+    /// chair, desk, bed, board or ground.
+    pub label: String,
+    pub positions: Vec<[f32; 3]>,
+    pub triangles: Vec<[u32; 3]>,
+}
+
+fn content_type(headers: &HeaderMap) -> String {
+    headers
+        .get(header::CONTENT_TYPE)
+        .and_then(|v| v.to_str().ok())
+        .map(|s| {
+            s.split(';')
+                .next()
+                .unwrap_or("")
+                .trim()
+                .to_ascii_lowercase()
+        })
+        .unwrap_or_default()
+}
+
+fn parse_label(s: &str, field: &str) -> Result<Label, ApiError> {
+    s.parse::<Label>()
+        .map_err(|e| ApiError::invalid(field, e.to_string()))
+}
+
+fn scene_upload(headers: &HeaderMap, p: &SceneParams, body: Bytes) -> Result<Upload, ApiError> {
+    if body.is_empty() {
+        return Err(ApiError::invalid(
+            "body",
+            "empty: send a GLB, glTF, OBJ or mesh JSON document",
+        ));
+    }
+    let ct = content_type(headers);
+    let format = match ct.as_str() {
+        "model/gltf-binary" => Some(Format::Glb),
+        "model/gltf+json" => Some(Format::Gltf),
+        "model/obj" | "text/plain" => Some(Format::Obj),
+        "application/json" => {
+            let v: serde_json::Value = serde_json::from_slice(&body)
+                .map_err(|e| ApiError::invalid("body", format!("not valid JSON: {e}")))?;
+            if v.get("asset").is_some() {
+                Some(Format::Gltf)
+            } else {
+                let doc: MeshDocument = serde_json::from_value(v)
+                    .map_err(|e| ApiError::invalid("body", format!("not a mesh document: {e}")))?;
+                let mut meshes = Vec::with_capacity(doc.meshes.len());
+                for (i, m) in doc.meshes.into_iter().enumerate() {
+                    let label = parse_label(&m.label, &format!("meshes[{i}].label"))?;
+                    let mut mesh = Mesh::new(
+                        if m.name.is_empty() {
+                            format!("mesh {i}")
+                        } else {
+                            m.name
+                        },
+                        label,
+                    );
+                    mesh.positions = m
+                        .positions
+                        .into_iter()
+                        .map(glam::Vec3::from_array)
+                        .collect();
+                    mesh.triangles = m.triangles;
+                    meshes.push(mesh);
+                }
+                return Ok(Upload::Meshes(meshes));
+            }
+        }
+        "" | "application/octet-stream" => None,
+        other => {
+            return Err(ApiError::invalid(
+                "content-type",
+                format!(
+                    "'{other}' is not a scene type: use model/gltf-binary, model/gltf+json, model/obj or application/json"
+                ),
+            ));
+        }
+    };
+    let scale = p.unit_scale.unwrap_or(1.0);
+    if !(scale.is_finite() && scale > 0.0) {
+        return Err(ApiError::invalid(
+            "unit_scale",
+            format!("must be finite and positive, got {scale}"),
+        ));
+    }
+    let up_axis = match p.up_axis.as_deref() {
+        None => UpAxis::Y,
+        Some(s) => s
+            .parse::<UpAxis>()
+            .map_err(|e| ApiError::invalid("up_axis", e.to_string()))?,
+    };
+    let label = p
+        .label
+        .as_deref()
+        .map(|s| parse_label(s, "label"))
+        .transpose()?;
+    Ok(Upload::File {
+        bytes: body,
+        format,
+        options: ImportOptions {
+            scale,
+            up_axis,
+            label,
+            ..ImportOptions::default()
+        },
+    })
+}
+
+/// Upload a furniture scene (idempotent: the same furniture always gets the same id).
+#[utoipa::path(
+    post,
+    path = "/v1/scenes",
+    params(SceneParams),
+    request_body(
+        description = "A GLB, a glTF with embedded buffers, an OBJ, or a mesh JSON document",
+        content(
+            ("model/gltf-binary"),
+            ("model/gltf+json"),
+            ("model/obj"),
+            (MeshDocument = "application/json"),
+        )
+    ),
+    responses(
+        (status = 201, description = "Built and cached", body = PutSceneResponse),
+        (status = 200, description = "Already cached", body = PutSceneResponse),
+        (status = 400, description = "Malformed scene (the field names the part)", body = Problem, content_type = "application/problem+json"),
+        (status = 413, description = "Over the size limits", body = Problem, content_type = "application/problem+json"),
+    )
+)]
+async fn put_scene(
+    State(st): St,
+    Query(p): Query<SceneParams>,
+    headers: HeaderMap,
+    body: Bytes,
+) -> Result<Response, ApiError> {
+    let result = async {
+        let upload = scene_upload(&headers, &p, body)?;
+        let (scene, cached) = st.cache.put(upload, "body").await?;
+        let status = if cached {
+            StatusCode::OK
+        } else {
+            StatusCode::CREATED
+        };
+        let body = PutSceneResponse {
+            id: scene.id().to_string(),
+            cached,
+            scene: SceneSummary::of(&scene),
+        };
+        Ok::<_, ApiError>((status, Json(body)).into_response())
+    }
+    .await;
+    result.map_err(|e| count(&st, e))
+}
+
+/// A cached scene's summary.
+#[utoipa::path(
+    get,
+    path = "/v1/scenes/{id}",
+    params(("id" = String, Path, description = "Scene content id (64 hex digits)")),
+    responses(
+        (status = 200, description = "Cached", body = SceneSummary),
+        (status = 404, description = "Not cached here: upload it again", body = Problem, content_type = "application/problem+json"),
+    )
+)]
+async fn get_scene(State(st): St, Path(id): Path<String>) -> Result<Json<SceneSummary>, ApiError> {
+    let scene = st.cache.get(&id, "id").await.map_err(|e| count(&st, e))?;
+    Ok(Json(SceneSummary::of(&scene)))
+}
+
+#[derive(Debug, Deserialize, IntoParams)]
+#[into_params(parameter_in = Query)]
+pub struct RetargetParams {
+    /// Source scene id (from `POST /v1/scenes`).
+    source: String,
+    /// Target scene id.
+    target: String,
+    /// Label remapping rules, e.g. `desk=board,chair=null`.
+    label_rules: Option<String>,
+    /// Seed for sampled latents; absent: deterministic (z = 0).
+    seed: Option<u64>,
+    /// Character height in metres (JSON clips carry their own; default 1.8).
+    height: Option<f32>,
+    /// BVH length unit: `cm` (default), `m`, or `fit` (scale to `height`).
+    bvh_unit: Option<String>,
+    /// BVH up axis: `y` (default) or `z`.
+    bvh_up: Option<String>,
+}
+
+/// The clip in a request: canonical poses, frame rate and height.
+struct ClipIn {
+    poses: Vec<Pose>,
+    fps: f32,
+    height: f32,
+}
+
+fn bvh_clip(text: &str, p: &RetargetParams) -> Result<ClipIn, ApiError> {
+    let file = bvh::parse("body", text).map_err(|e| ApiError::invalid("body", e.to_string()))?;
+    let z_up = match p.bvh_up.as_deref() {
+        None | Some("y" | "Y") => false,
+        Some("z" | "Z") => true,
+        Some(o) => {
+            return Err(ApiError::invalid(
+                "bvh_up",
+                format!("'{o}': expected y or z"),
+            ));
+        }
+    };
+    let height = p.height.unwrap_or(DEFAULT_HEIGHT);
+    let import = match p.bvh_unit.as_deref() {
+        None | Some("cm") => BvhImport {
+            z_up,
+            ..BvhImport::CENTIMETRES
+        },
+        Some("m") => BvhImport {
+            z_up,
+            ..BvhImport::METRES
+        },
+        Some("fit") => BvhImport::fit_height(&file, height, z_up),
+        Some(o) => {
+            return Err(ApiError::invalid(
+                "bvh_unit",
+                format!("'{o}': expected cm, m or fit"),
+            ));
+        }
+    };
+    let clip = MotionClip::from_bvh(&file, &import);
+    let map = clip
+        .joint_map(&Default::default())
+        .map_err(|e| ApiError::invalid("body", e.to_string()))?;
+    Ok(ClipIn {
+        poses: clip.to_canonical_poses(&map),
+        fps: file.fps(),
+        height,
+    })
+}
+
+fn json_clip(text: &str, p: &RetargetParams) -> Result<ClipIn, ApiError> {
+    let c = crate::motion::json::read(text).map_err(|e| {
+        let field = match &e {
+            crate::motion::json::JsonClipError::Field { field, .. } => field.clone(),
+            crate::motion::json::JsonClipError::Frame { frame, field, .. } => {
+                format!("frames[{frame}].{field}")
+            }
+            crate::motion::json::JsonClipError::Rotation { frame, .. } => {
+                format!("frames[{frame}].rotations")
+            }
+            crate::motion::json::JsonClipError::Syntax(_) => "body".to_string(),
+        };
+        ApiError::invalid(field, e.to_string())
+    })?;
+    Ok(ClipIn {
+        poses: c.poses,
+        fps: c.fps,
+        height: p.height.unwrap_or(c.skeleton.height),
+    })
+}
+
+/// Whether the client asked for BVH back.
+fn wants_bvh(headers: &HeaderMap) -> bool {
+    headers
+        .get(header::ACCEPT)
+        .and_then(|v| v.to_str().ok())
+        .is_some_and(|a| a.contains("bvh"))
+}
+
+const BVH_TYPE: &str = "application/x-bvh";
+
+/// Retarget a whole clip: JSON frames (the motion JSON format) or BVH in; JSON or BVH out by
+/// `Accept` (`application/json`, default, or `application/x-bvh`).
+#[utoipa::path(
+    post,
+    path = "/v1/retarget",
+    params(RetargetParams),
+    request_body(
+        description = "The source clip: motion JSON (canonical poses) or a BVH file of any supported rig",
+        content(("application/json"), ("application/x-bvh"), ("text/plain"))
+    ),
+    responses(
+        (status = 200, description = "The retargeted clip (canonical skeleton), one frame per input frame",
+            content(("application/json"), ("application/x-bvh"))),
+        (status = 400, description = "Malformed request (the field names what)", body = Problem, content_type = "application/problem+json"),
+        (status = 404, description = "Unknown scene id: upload it again", body = Problem, content_type = "application/problem+json"),
+        (status = 422, description = "The target scene cannot serve the source's contacts", body = Problem, content_type = "application/problem+json"),
+        (status = 503, description = "Overloaded or shutting down (see Retry-After)", body = Problem, content_type = "application/problem+json"),
+    )
+)]
+async fn retarget(
+    State(st): St,
+    Query(p): Query<RetargetParams>,
+    headers: HeaderMap,
+    body: Bytes,
+) -> Result<Response, ApiError> {
+    let span = tracing::info_span!("clip", transport = "http");
+    let result = async {
+        let text =
+            std::str::from_utf8(&body).map_err(|_| ApiError::invalid("body", "not UTF-8 text"))?;
+        let ct = content_type(&headers);
+        let clip = match ct.as_str() {
+            "application/json" => json_clip(text, &p)?,
+            "application/x-bvh" | "text/plain" | "model/bvh" => bvh_clip(text, &p)?,
+            "" if text.trim_start().starts_with("HIERARCHY") => bvh_clip(text, &p)?,
+            "" => json_clip(text, &p)?,
+            other => {
+                return Err(ApiError::invalid(
+                    "content-type",
+                    format!("'{other}': send application/json (motion JSON) or application/x-bvh"),
+                ));
+            }
+        };
+        if clip.poses.len() > st.cfg.max_clip_frames {
+            return Err(ApiError::new(
+                ErrorKind::ResourceExhausted,
+                format!(
+                    "{} frames is over the limit of {}",
+                    clip.poses.len(),
+                    st.cfg.max_clip_frames
+                ),
+            )
+            .with_field("frames"));
+        }
+        let source = st.cache.get(&p.source, "source").await?;
+        let target = st.cache.get(&p.target, "target").await?;
+        let options = super::proto::RetargetOptions {
+            label_rules: p.label_rules.clone().unwrap_or_default(),
+            weights: None,
+            seed: p.seed,
+            height: clip.height,
+        };
+        let cfg = super::wire::session_config(source, target, clip.fps, Some(&options), "")
+            .map_err(|mut e| {
+                // The query names these fields without a prefix.
+                if let Some(f) = &e.field {
+                    e.field = Some(f.trim_start_matches('.').replace("options.", ""));
+                }
+                e
+            })?;
+        let fps = clip.fps;
+        let height = clip.height;
+        let out = super::run_clip(&st, cfg, clip.poses, super::ErrorContext::Http).await?;
+        let poses: Vec<Pose> = out.iter().map(|o| o.pose).collect();
+        let skeleton = Skeleton::new(height);
+        let mut buf = Vec::new();
+        let ctype = if wants_bvh(&headers) {
+            bvh::write_canonical(&skeleton, fps, &poses, &mut buf, bvh::CENTIMETRES_PER_METRE)
+                .map_err(|e| ApiError::internal(format!("writing BVH: {e}")))?;
+            BVH_TYPE
+        } else {
+            crate::motion::json::write(&skeleton, fps, &poses, &mut buf)
+                .map_err(|e| ApiError::internal(format!("writing JSON: {e}")))?;
+            "application/json"
+        };
+        let mut res = (StatusCode::OK, buf).into_response();
+        res.headers_mut()
+            .insert(header::CONTENT_TYPE, HeaderValue::from_static(ctype));
+        Ok(res)
+    }
+    .instrument(span)
+    .await;
+    result.map_err(|e| count(&st, e))
+}
+
+/// Server limits, as `GET /v1/info` reports them.
+#[derive(Debug, Serialize, ToSchema)]
+pub struct Limits {
+    pub max_sessions: usize,
+    pub max_requests: usize,
+    pub max_message_bytes: usize,
+    pub max_clip_frames: usize,
+    pub max_scene_bytes: u64,
+    pub max_scene_triangles: usize,
+    pub scene_cache_bytes: u64,
+    pub max_batch: usize,
+    pub request_timeout_ms: u64,
+    pub frame_timeout_ms: u64,
+    pub idle_timeout_ms: u64,
+}
+
+/// Model and server information.
+#[derive(Debug, Serialize, ToSchema)]
+pub struct Info {
+    /// Server version (crate version).
+    pub version: String,
+    /// Model variant (e.g. `ours`).
+    pub model_variant: String,
+    /// Inference backend (`tract`, `onnxruntime`).
+    pub backend: String,
+    /// Decoder details (names, versions, hashes) as the model loader reports them.
+    pub models: serde_json::Value,
+    pub limits: Limits,
+    /// Coordinate systems a Retarget stream may use.
+    pub coordinate_systems: Vec<String>,
+    pub sessions_active: usize,
+    pub uptime_s: f64,
+}
+
+/// Model versions, backend and limits.
+#[utoipa::path(get, path = "/v1/info", responses((status = 200, body = Info)))]
+async fn info(State(st): St) -> Json<Info> {
+    let c = &st.cfg;
+    let mi = st.engine.info();
+    Json(Info {
+        version: env!("CARGO_PKG_VERSION").to_string(),
+        model_variant: mi.variant.clone(),
+        backend: mi.backend.to_string(),
+        models: super::model_details(mi),
+        limits: Limits {
+            max_sessions: c.max_sessions,
+            max_requests: c.max_requests,
+            max_message_bytes: c.max_message_bytes,
+            max_clip_frames: c.max_clip_frames,
+            max_scene_bytes: c.scene_limits.max_bytes,
+            max_scene_triangles: c.scene_limits.max_triangles,
+            scene_cache_bytes: c.scene_cache_bytes,
+            max_batch: c.batch.max_batch,
+            request_timeout_ms: c.request_timeout.as_millis() as u64,
+            frame_timeout_ms: c.frame_timeout.as_millis() as u64,
+            idle_timeout_ms: c.idle_timeout.as_millis() as u64,
+        },
+        coordinate_systems: ["GLTF", "UNITY", "UNREAL"].map(String::from).to_vec(),
+        sessions_active: st.sessions_active(),
+        uptime_s: st.uptime().as_secs_f64(),
+    })
+}
+
+/// Liveness: the process answers.
+#[utoipa::path(get, path = "/healthz", responses((status = 200, description = "Alive", body = String)))]
+async fn healthz() -> &'static str {
+    "ok\n"
+}
+
+/// Readiness: 200 while serving, 503 once draining.
+#[utoipa::path(get, path = "/readyz", responses(
+    (status = 200, description = "Ready", body = String),
+    (status = 503, description = "Draining", body = Problem, content_type = "application/problem+json"),
+))]
+async fn readyz(State(st): St) -> Result<&'static str, ApiError> {
+    if st.drain.is_draining() {
+        Err(ApiError::new(
+            ErrorKind::Unavailable,
+            "draining: shutting down",
+        ))
+    } else {
+        Ok("ready\n")
+    }
+}
+
+/// Prometheus metrics (OpenMetrics text).
+#[utoipa::path(get, path = "/metrics", responses((status = 200, description = "OpenMetrics text", content_type = "application/openmetrics-text")))]
+async fn metrics(State(st): St) -> Response {
+    let mut res = st.metrics.render().into_response();
+    res.headers_mut().insert(
+        header::CONTENT_TYPE,
+        HeaderValue::from_static("application/openmetrics-text; version=1.0.0; charset=utf-8"),
+    );
+    res
+}
+
+/// This API's OpenAPI description.
+#[utoipa::path(get, path = "/openapi.yaml", responses((status = 200, description = "OpenAPI 3 YAML", content_type = "application/yaml")))]
+async fn openapi_yaml() -> Response {
+    let mut res = openapi_text().into_response();
+    res.headers_mut().insert(
+        header::CONTENT_TYPE,
+        HeaderValue::from_static("application/yaml"),
+    );
+    res
+}
+
+#[derive(OpenApi)]
+#[openapi(
+    info(
+        title = "InterFaceRays retargeting service",
+        description = "Retargets human-furniture interaction motion onto new furniture. The streaming API is gRPC (interfacerays.v1.Retargeter, proto/interfacerays/v1/retargeter.proto); this HTTP API serves scenes, whole clips, info, probes and metrics. Errors are application/problem+json naming the field. With an API key configured, send `Authorization: Bearer <key>` or `X-Api-Key: <key>` (probes, metrics and this document are exempt).",
+        license(name = "see repository")
+    ),
+    paths(
+        put_scene,
+        get_scene,
+        retarget,
+        info,
+        healthz,
+        readyz,
+        metrics,
+        openapi_yaml
+    ),
+    components(schemas(
+        PutSceneResponse,
+        SceneSummary,
+        MeshDocument,
+        MeshJson,
+        Problem,
+        Info,
+        Limits
+    ))
+)]
+pub struct ApiDoc;
+
+/// The OpenAPI document as YAML (what `/openapi.yaml` serves and the repository keeps).
+pub fn openapi_text() -> String {
+    let mut doc = ApiDoc::openapi();
+    doc.info.version = "v1".to_string();
+    doc.to_yaml().unwrap_or_else(|e| format!("# error: {e}\n"))
+}
+
+#[cfg(test)]
+mod tests {
+    /// `openapi.yaml` at the repository root is generated from the handlers; regenerate with
+    /// `IR_UPDATE_OPENAPI=1 cargo test openapi_file_matches_the_code`.
+    #[test]
+    fn openapi_file_matches_the_code() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("openapi.yaml");
+        let generated = super::openapi_text();
+        if std::env::var_os("IR_UPDATE_OPENAPI").is_some() {
+            std::fs::write(&path, &generated).unwrap();
+        }
+        let on_disk = std::fs::read_to_string(&path).unwrap_or_default();
+        assert!(
+            on_disk == generated,
+            "openapi.yaml is out of date with the HTTP handlers: run `IR_UPDATE_OPENAPI=1 cargo test openapi_file_matches_the_code` and commit it"
+        );
+    }
+}

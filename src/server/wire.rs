@@ -1,0 +1,602 @@
+//! Wire ↔ domain translation for sessions: `RetargetStart` → `SessionConfig` + a
+//! [`FrameDecoder`] (client skeleton and coordinate system → canonical `Pose`), and
+//! `StepOutput` → `RetargetedFrame` in the client's coordinate system. Every check names the
+//! request field it is about.
+
+use super::cache::{SceneCache, Upload};
+use super::coords::{Conversion, CoordinateSystem};
+use super::error::ApiError;
+use super::proto;
+use crate::motion::clip::{MotionClip, local_pose};
+use crate::retarget::{LabelRules, SessionConfig, StepOutput};
+use crate::scene::import::{Format, ImportOptions, UpAxis};
+use crate::scene::{Label, Mesh, Scene};
+use crate::skeleton::Effector;
+use crate::skeleton::{DEFAULT_HEIGHT, GlobalPose, JOINT_COUNT, Joint, JointMap, Pose, Skeleton};
+use crate::solve::{LmSettings, Weights};
+use glam::{Quat, Vec3};
+use std::collections::HashMap;
+use std::sync::Arc;
+
+/// Highest accepted source frame rate.
+pub const MAX_FPS: f32 = 240.0;
+/// Accepted character heights (metres).
+pub const HEIGHT_RANGE: (f32, f32) = (0.5, 3.0);
+/// Most joints in a client skeleton.
+pub const MAX_JOINTS: usize = 512;
+/// Quaternions shorter than this are zero, not normalisable.
+const MIN_QUAT_NORM: f32 = 1e-6;
+
+pub fn coordinate_system(v: i32, field: &str) -> Result<CoordinateSystem, ApiError> {
+    match proto::CoordinateSystem::try_from(v) {
+        Ok(proto::CoordinateSystem::Unspecified | proto::CoordinateSystem::Gltf) => {
+            Ok(CoordinateSystem::Gltf)
+        }
+        Ok(proto::CoordinateSystem::Unity) => Ok(CoordinateSystem::Unity),
+        Ok(proto::CoordinateSystem::Unreal) => Ok(CoordinateSystem::Unreal),
+        Err(_) => Err(ApiError::invalid(
+            field,
+            format!("unknown coordinate system {v}: expected GLTF (1), UNITY (2) or UNREAL (3)"),
+        )),
+    }
+}
+
+pub fn label_from_proto(v: i32, field: &str) -> Result<Option<Label>, ApiError> {
+    Ok(match proto::Label::try_from(v) {
+        Ok(proto::Label::Unspecified) => None,
+        Ok(proto::Label::Chair) => Some(Label::Chair),
+        Ok(proto::Label::Desk) => Some(Label::Desk),
+        Ok(proto::Label::Bed) => Some(Label::Bed),
+        Ok(proto::Label::Board) => Some(Label::Board),
+        Ok(proto::Label::Ground) => Some(Label::Ground),
+        Ok(proto::Label::Null) => Some(Label::Null),
+        Err(_) => return Err(ApiError::invalid(field, format!("unknown label {v}"))),
+    })
+}
+
+pub fn label_to_proto(l: Label) -> proto::Label {
+    match l {
+        Label::Chair => proto::Label::Chair,
+        Label::Desk => proto::Label::Desk,
+        Label::Bed => proto::Label::Bed,
+        Label::Board => proto::Label::Board,
+        Label::Ground => proto::Label::Ground,
+        Label::Null => proto::Label::Null,
+    }
+}
+
+/// A proto scene upload as a cache upload.
+pub fn upload(u: &proto::SceneUpload, field: &str) -> Result<Upload, ApiError> {
+    match &u.content {
+        None => Err(ApiError::invalid(field, "set `file` or `meshes`")),
+        Some(proto::scene_upload::Content::File(f)) => {
+            let format = match proto::SceneFormat::try_from(f.format) {
+                Ok(proto::SceneFormat::Unspecified) => None,
+                Ok(proto::SceneFormat::Gltf) => Some(Format::Gltf),
+                Ok(proto::SceneFormat::Glb) => Some(Format::Glb),
+                Ok(proto::SceneFormat::Obj) => Some(Format::Obj),
+                Err(_) => {
+                    return Err(ApiError::invalid(
+                        format!("{field}.file.format"),
+                        format!("unknown scene format {}", f.format),
+                    ));
+                }
+            };
+            let up_axis = match proto::UpAxis::try_from(f.up_axis) {
+                Ok(proto::UpAxis::Unspecified | proto::UpAxis::Y) => UpAxis::Y,
+                Ok(proto::UpAxis::Z) => UpAxis::Z,
+                Err(_) => {
+                    return Err(ApiError::invalid(
+                        format!("{field}.file.up_axis"),
+                        format!("unknown up axis {}", f.up_axis),
+                    ));
+                }
+            };
+            let scale = if f.unit_scale == 0.0 {
+                1.0
+            } else {
+                f.unit_scale
+            };
+            if !(scale.is_finite() && scale > 0.0) {
+                return Err(ApiError::invalid(
+                    format!("{field}.file.unit_scale"),
+                    format!("must be finite and positive, got {}", f.unit_scale),
+                ));
+            }
+            let label = label_from_proto(f.default_label, &format!("{field}.file.default_label"))?;
+            if f.data.is_empty() {
+                return Err(ApiError::invalid(format!("{field}.file.data"), "empty"));
+            }
+            Ok(Upload::File {
+                bytes: f.data.clone(),
+                format,
+                options: ImportOptions {
+                    scale,
+                    up_axis,
+                    label,
+                    ..ImportOptions::default()
+                },
+            })
+        }
+        Some(proto::scene_upload::Content::Meshes(ms)) => {
+            let mut meshes = Vec::with_capacity(ms.meshes.len());
+            for (i, m) in ms.meshes.iter().enumerate() {
+                let f = format!("{field}.meshes.meshes[{i}]");
+                let label = label_from_proto(m.label, &format!("{f}.label"))?
+                    .filter(|&l| l != Label::Null)
+                    .ok_or_else(|| {
+                        ApiError::invalid(
+                            format!("{f}.label"),
+                            "set a furniture label (chair, desk, bed, board or ground)",
+                        )
+                    })?;
+                if m.positions.len() % 3 != 0 {
+                    return Err(ApiError::invalid(
+                        format!("{f}.positions"),
+                        format!("{} numbers is not a multiple of 3", m.positions.len()),
+                    ));
+                }
+                if m.indices.len() % 3 != 0 {
+                    return Err(ApiError::invalid(
+                        format!("{f}.indices"),
+                        format!("{} indices is not a multiple of 3", m.indices.len()),
+                    ));
+                }
+                let name = if m.name.is_empty() {
+                    format!("mesh {i}")
+                } else {
+                    m.name.clone()
+                };
+                let mut mesh = Mesh::new(name, label);
+                mesh.positions = m
+                    .positions
+                    .chunks_exact(3)
+                    .map(|c| Vec3::new(c[0], c[1], c[2]))
+                    .collect();
+                mesh.triangles = m
+                    .indices
+                    .chunks_exact(3)
+                    .map(|c| [c[0], c[1], c[2]])
+                    .collect();
+                meshes.push(mesh);
+            }
+            Ok(Upload::Meshes(meshes))
+        }
+    }
+}
+
+/// Resolve a scene reference: by id from the cache, or inline (built and cached).
+pub async fn scene(
+    cache: &SceneCache,
+    r: Option<&proto::SceneRef>,
+    field: &str,
+) -> Result<Arc<Scene>, ApiError> {
+    match r.and_then(|r| r.scene.as_ref()) {
+        None => Err(ApiError::invalid(field, "set `id` or `upload`")),
+        Some(proto::scene_ref::Scene::Id(id)) => cache.get(id, &format!("{field}.id")).await,
+        Some(proto::scene_ref::Scene::Upload(u)) => {
+            let f = format!("{field}.upload");
+            let up = upload(u, &f)?;
+            Ok(cache.put(up, &f).await?.0)
+        }
+    }
+}
+
+/// The solver weights: defaults, overridden by the fields that are set.
+pub fn weights(w: Option<&proto::SolveWeights>, field: &str) -> Result<Weights, ApiError> {
+    let mut out = Weights::default();
+    let Some(w) = w else { return Ok(out) };
+    for (name, v, slot) in [
+        ("trunk", w.trunk, &mut out.trunk),
+        ("limbs", w.limbs, &mut out.limbs),
+        ("orientation", w.orientation, &mut out.orientation),
+        ("hands", w.hands, &mut out.hands),
+        ("regularizer", w.regularizer, &mut out.regularizer),
+    ] {
+        if v == 0.0 {
+            continue;
+        }
+        if !(v.is_finite() && v > 0.0) {
+            return Err(ApiError::invalid(
+                format!("{field}.{name}"),
+                format!("must be finite and positive, got {v}"),
+            ));
+        }
+        *slot = v;
+    }
+    Ok(out)
+}
+
+/// Character height from the options (0: the default).
+pub fn height(h: f32, field: &str) -> Result<f32, ApiError> {
+    if h == 0.0 {
+        return Ok(DEFAULT_HEIGHT);
+    }
+    if !(h.is_finite() && h >= HEIGHT_RANGE.0 && h <= HEIGHT_RANGE.1) {
+        return Err(ApiError::invalid(
+            field,
+            format!(
+                "{h} m is outside [{}, {}] m",
+                HEIGHT_RANGE.0, HEIGHT_RANGE.1
+            ),
+        ));
+    }
+    Ok(h)
+}
+
+pub fn fps(fps: f32, field: &str) -> Result<f32, ApiError> {
+    if !(fps.is_finite() && fps > 0.0 && fps <= MAX_FPS) {
+        return Err(ApiError::invalid(
+            field,
+            format!("{fps} is outside (0, {MAX_FPS}] frames per second"),
+        ));
+    }
+    Ok(fps)
+}
+
+/// Label rules, weights, seed and height into a session config over two scenes.
+pub fn session_config(
+    source: Arc<Scene>,
+    target: Arc<Scene>,
+    fps_value: f32,
+    options: Option<&proto::RetargetOptions>,
+    field: &str,
+) -> Result<SessionConfig, ApiError> {
+    let default = proto::RetargetOptions::default();
+    let o = options.unwrap_or(&default);
+    let rules = if o.label_rules.trim().is_empty() {
+        LabelRules::default()
+    } else {
+        LabelRules::parse(&o.label_rules)
+            .map_err(|e| ApiError::invalid(format!("{field}.options.label_rules"), e.to_string()))?
+    };
+    Ok(SessionConfig {
+        source,
+        target,
+        height: height(o.height, &format!("{field}.options.height"))?,
+        fps: fps(fps_value, &format!("{field}.fps"))?,
+        rules,
+        weights: weights(o.weights.as_ref(), &format!("{field}.options.weights"))?,
+        lm: LmSettings::default(),
+        seed: o.seed,
+    })
+}
+
+/// Turns client frames (world transforms of the client's joints, client coordinates) into
+/// canonical poses: coordinate conversion, the joint name map and the rest-pose correction of
+/// `motion::clip`, then local rotations.
+pub struct FrameDecoder {
+    to_server: Conversion,
+    clip: MotionClip,
+    map: JointMap,
+    correction: [Quat; JOINT_COUNT],
+    scratch: GlobalPose,
+}
+
+impl FrameDecoder {
+    /// From the start message's skeleton (`None`: canonical joints in canonical order).
+    pub fn new(
+        skeleton: Option<&proto::Skeleton>,
+        coords: CoordinateSystem,
+        field: &str,
+    ) -> Result<FrameDecoder, ApiError> {
+        let to_server = coords.to_server();
+        let (names, parents, bind) = match skeleton {
+            None => canonical_rig(),
+            Some(s) => client_rig(s, to_server, field)?,
+        };
+        let clip = MotionClip {
+            fps: 30.0,
+            joint_names: names,
+            parents,
+            bind,
+            frames: vec![Vec::new()],
+        };
+        let overrides: HashMap<String, String> = skeleton
+            .map(|s| s.joint_map.clone().into_iter().collect())
+            .unwrap_or_default();
+        for (k, v) in &overrides {
+            if Joint::from_name(k).is_none() {
+                return Err(ApiError::invalid(
+                    format!("{field}.joint_map"),
+                    format!("'{k}' is not a canonical joint name"),
+                ));
+            }
+            if !clip.joint_names.iter().any(|n| n == v) {
+                return Err(ApiError::invalid(
+                    format!("{field}.joint_map"),
+                    format!("'{k}' maps to '{v}', which is not in joint_names"),
+                ));
+            }
+        }
+        let map = clip
+            .joint_map(&overrides)
+            .map_err(|e| ApiError::invalid(format!("{field}.joint_names"), e.to_string()))?;
+        let correction = clip.rest_correction(&map);
+        Ok(FrameDecoder {
+            to_server,
+            clip,
+            map,
+            correction,
+            scratch: GlobalPose::default(),
+        })
+    }
+
+    pub fn joint_count(&self) -> usize {
+        self.clip.joint_names.len()
+    }
+
+    /// One frame's joints (client order and coordinates) → canonical pose. `field` is the
+    /// frame's path (`frame`, `frames[12]`).
+    pub fn decode(&mut self, joints: &[proto::Transform], field: &str) -> Result<Pose, ApiError> {
+        let n = self.joint_count();
+        if joints.len() != n {
+            return Err(ApiError::invalid(
+                format!("{field}.joints"),
+                format!("expected {n} joints (the skeleton's), got {}", joints.len()),
+            ));
+        }
+        let frame = &mut self.clip.frames[0];
+        frame.clear();
+        for (i, t) in joints.iter().enumerate() {
+            let name = &self.clip.joint_names[i];
+            let (p, q) = transform(t, &format!("{field}.joints[{i}]"), name)?;
+            frame.push((self.to_server.point(p), self.to_server.rotation(q)));
+        }
+        self.clip
+            .canonical_frame_into(0, &self.map, &self.correction, &mut self.scratch);
+        Ok(local_pose(&self.scratch))
+    }
+}
+
+/// A checked transform: finite position, finite non-zero (normalised) rotation.
+fn transform(t: &proto::Transform, field: &str, joint: &str) -> Result<(Vec3, Quat), ApiError> {
+    let p = t.position.as_ref().ok_or_else(|| {
+        ApiError::invalid(
+            format!("{field}.position"),
+            format!("joint '{joint}': missing"),
+        )
+    })?;
+    let p = Vec3::new(p.x, p.y, p.z);
+    if !p.is_finite() {
+        return Err(ApiError::invalid(
+            format!("{field}.position"),
+            format!("joint '{joint}': position {p} is not finite (NaN or Inf)"),
+        ));
+    }
+    let q = t.rotation.as_ref().ok_or_else(|| {
+        ApiError::invalid(
+            format!("{field}.rotation"),
+            format!("joint '{joint}': missing"),
+        )
+    })?;
+    let q = Quat::from_xyzw(q.x, q.y, q.z, q.w);
+    if !q.is_finite() || q.length() < MIN_QUAT_NORM {
+        return Err(ApiError::invalid(
+            format!("{field}.rotation"),
+            format!("joint '{joint}': rotation {q} is not a finite non-zero quaternion"),
+        ));
+    }
+    Ok((p, q.normalize()))
+}
+
+type Rig = (Vec<String>, Vec<Option<usize>>, Vec<(Vec3, Quat)>);
+
+/// The canonical skeleton as a client rig: names, parents, the rest T-pose facing +Z.
+fn canonical_rig() -> Rig {
+    let skel = Skeleton::default();
+    let g = skel.forward(&skel.rest_pose());
+    (
+        Joint::NAMES.iter().map(|s| s.to_string()).collect(),
+        Joint::ALL
+            .iter()
+            .map(|j| j.parent().map(Joint::index))
+            .collect(),
+        g.positions.iter().map(|&p| (p, Quat::IDENTITY)).collect(),
+    )
+}
+
+fn client_rig(s: &proto::Skeleton, to_server: Conversion, field: &str) -> Result<Rig, ApiError> {
+    let n = s.joint_names.len();
+    if n == 0 || n > MAX_JOINTS {
+        return Err(ApiError::invalid(
+            format!("{field}.joint_names"),
+            format!("expected 1 to {MAX_JOINTS} joints, got {n}"),
+        ));
+    }
+    if s.parents.len() != n {
+        return Err(ApiError::invalid(
+            format!("{field}.parents"),
+            format!(
+                "expected {n} entries (one per joint name), got {}",
+                s.parents.len()
+            ),
+        ));
+    }
+    if s.bind.len() != n {
+        return Err(ApiError::invalid(
+            format!("{field}.bind"),
+            format!(
+                "expected {n} transforms (one per joint name), got {}",
+                s.bind.len()
+            ),
+        ));
+    }
+    let mut parents = Vec::with_capacity(n);
+    for (i, &p) in s.parents.iter().enumerate() {
+        parents.push(match p {
+            -1 => None,
+            p if p >= 0 && (p as usize) < n && p as usize != i => Some(p as usize),
+            _ => {
+                return Err(ApiError::invalid(
+                    format!("{field}.parents[{i}]"),
+                    format!("{p} is not -1 or another joint's index"),
+                ));
+            }
+        });
+    }
+    let mut bind = Vec::with_capacity(n);
+    for (i, t) in s.bind.iter().enumerate() {
+        let (p, q) = transform(t, &format!("{field}.bind[{i}]"), &s.joint_names[i])?;
+        bind.push((to_server.point(p), to_server.rotation(q)));
+    }
+    Ok((s.joint_names.clone(), parents, bind))
+}
+
+fn v3(v: Vec3) -> proto::Vec3 {
+    proto::Vec3 {
+        x: v.x,
+        y: v.y,
+        z: v.z,
+    }
+}
+
+fn quat(q: Quat) -> proto::Quat {
+    proto::Quat {
+        x: q.x,
+        y: q.y,
+        z: q.z,
+        w: q.w,
+    }
+}
+
+fn micros(d: std::time::Duration) -> u32 {
+    u32::try_from(d.as_micros()).unwrap_or(u32::MAX)
+}
+
+/// Contacts per effector.
+pub fn contacts(c: &crate::sensing::contact::ContactLabels) -> Vec<proto::Contact> {
+    Effector::ALL
+        .iter()
+        .map(|e| proto::Contact {
+            effector: e.name().to_string(),
+            label: label_to_proto(c.furniture[e.index()]) as i32,
+        })
+        .collect()
+}
+
+/// Per-frame server timings (inference measured by the caller: it includes the batch wait).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct FrameTimes {
+    pub sensing: std::time::Duration,
+    pub inference: std::time::Duration,
+    pub solve: std::time::Duration,
+    pub total: std::time::Duration,
+}
+
+/// A step's output in the client's coordinate system.
+pub fn encode_frame(out: &StepOutput, c: &Conversion, t: FrameTimes) -> proto::RetargetedFrame {
+    let root_q = out.root.rotation();
+    proto::RetargetedFrame {
+        index: out.index,
+        hips: Some(v3(c.point(out.pose.hips))),
+        local_rotations: out
+            .pose
+            .rotations
+            .iter()
+            .map(|&q| quat(c.rotation(q)))
+            .collect(),
+        world: (0..JOINT_COUNT)
+            .map(|i| proto::Transform {
+                position: Some(v3(c.point(out.global.positions[i]))),
+                rotation: Some(quat(c.rotation(out.global.rotations[i]))),
+            })
+            .collect(),
+        key_pose: out
+            .key_pose
+            .joints
+            .iter()
+            .map(|f| proto::JointFrame {
+                position: Some(v3(c.point(f.position))),
+                up: Some(v3(c.vector(f.up))),
+                forward: Some(v3(c.vector(f.forward))),
+            })
+            .collect(),
+        root: Some(proto::Root {
+            position: Some(v3(c.point(out.root.position))),
+            rotation: Some(quat(c.rotation(root_q))),
+        }),
+        source_contacts: contacts(&out.source_contacts),
+        remapped_contacts: contacts(&out.remapped),
+        timings: Some(proto::StageTimings {
+            sensing_us: micros(t.sensing),
+            inference_us: micros(t.inference),
+            solve_us: micros(t.solve),
+            total_us: micros(t.total),
+        }),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn rest_frame(coords: CoordinateSystem) -> Vec<proto::Transform> {
+        let skel = Skeleton::default();
+        let g = skel.forward(&skel.rest_pose());
+        let back = coords.from_server();
+        (0..JOINT_COUNT)
+            .map(|i| proto::Transform {
+                position: Some(v3(back.point(g.positions[i]))),
+                rotation: Some(quat(back.rotation(g.rotations[i]))),
+            })
+            .collect()
+    }
+
+    #[test]
+    fn canonical_frames_decode_in_every_coordinate_system() {
+        for cs in [
+            CoordinateSystem::Gltf,
+            CoordinateSystem::Unity,
+            CoordinateSystem::Unreal,
+        ] {
+            let mut d = FrameDecoder::new(None, cs, "start.skeleton").unwrap();
+            let pose = d.decode(&rest_frame(cs), "frame").unwrap();
+            let skel = Skeleton::default();
+            assert!(
+                (pose.hips - skel.rest_pose().hips).length() < 1e-4,
+                "{cs:?}"
+            );
+            for q in pose.rotations {
+                assert!(q.dot(Quat::IDENTITY).abs() > 1.0 - 1e-4, "{cs:?}: {q}");
+            }
+        }
+    }
+
+    #[test]
+    fn bad_frames_name_the_field() {
+        let mut d = FrameDecoder::new(None, CoordinateSystem::Gltf, "start.skeleton").unwrap();
+        let mut f = rest_frame(CoordinateSystem::Gltf);
+        f[3].position.as_mut().unwrap().y = f32::NAN;
+        let e = d.decode(&f, "frame").unwrap_err();
+        assert_eq!(e.field.as_deref(), Some("frame.joints[3].position"));
+        assert!(e.message.contains("Spine2"), "{}", e.message);
+        let e = d.decode(&f[..5], "frame").unwrap_err();
+        assert_eq!(e.field.as_deref(), Some("frame.joints"));
+        let mut f = rest_frame(CoordinateSystem::Gltf);
+        f[0].rotation = Some(proto::Quat::default());
+        let e = d.decode(&f, "frame").unwrap_err();
+        assert_eq!(e.field.as_deref(), Some("frame.joints[0].rotation"));
+    }
+
+    #[test]
+    fn unknown_enum_values_are_invalid() {
+        let e = coordinate_system(7, "start.coordinate_system").unwrap_err();
+        assert_eq!(e.field.as_deref(), Some("start.coordinate_system"));
+        assert!(label_from_proto(42, "x").is_err());
+    }
+
+    #[test]
+    fn client_skeleton_checks() {
+        let s = proto::Skeleton {
+            joint_names: vec!["Hips".into(), "Spine".into()],
+            parents: vec![-1],
+            bind: vec![],
+            joint_map: Default::default(),
+        };
+        let e = FrameDecoder::new(Some(&s), CoordinateSystem::Gltf, "start.skeleton")
+            .err()
+            .unwrap();
+        assert_eq!(e.field.as_deref(), Some("start.skeleton.parents"));
+    }
+}

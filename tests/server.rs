@@ -1,0 +1,897 @@
+//! The real `interfacerays serve` process on loopback, driven over gRPC (the crate's own
+//! generated client) and HTTP: a 300-frame stream, REST round trips in JSON and BVH, bad
+//! inputs and their statuses, a client that disconnects, and a SIGTERM drain.
+//!
+//! The server runs the shipped models (`assets/models`, or `IR_TEST_MODELS`) on the default
+//! tract backend; fixtures come from `interfacerays synth-clip`.
+
+use interfacerays::server::proto::{self, retargeter_client::RetargeterClient};
+use interfacerays::skeleton::JOINT_COUNT;
+use std::io::{BufRead, BufReader};
+use std::path::{Path, PathBuf};
+use std::process::{Child, Command, Stdio};
+use std::sync::OnceLock;
+use std::time::{Duration, Instant};
+use tokio::sync::mpsc;
+use tokio_stream::wrappers::ReceiverStream;
+use tonic::transport::Channel;
+
+const BIN: &str = env!("CARGO_BIN_EXE_interfacerays");
+
+fn models_dir() -> PathBuf {
+    std::env::var_os("IR_TEST_MODELS")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models"))
+}
+
+/// Clip + scenes written once per test binary.
+struct Fixtures {
+    _dir: tempfile::TempDir,
+    clip_json: String,
+    clip_bvh: String,
+    source_glb: Vec<u8>,
+    target_glb: Vec<u8>,
+}
+
+fn fixtures() -> &'static Fixtures {
+    static F: OnceLock<Fixtures> = OnceLock::new();
+    F.get_or_init(|| {
+        let dir = tempfile::tempdir().unwrap();
+        let d = dir.path();
+        let run = |args: &[&str]| {
+            let o = Command::new(BIN).args(args).output().unwrap();
+            assert!(
+                o.status.success(),
+                "{args:?}: {}",
+                String::from_utf8_lossy(&o.stderr)
+            );
+        };
+        let p = |n: &str| d.join(n).display().to_string();
+        run(&[
+            "synth-clip",
+            "--kind",
+            "chair",
+            "--seed",
+            "2",
+            "--out",
+            &p("clip.bvh"),
+            "--json",
+            &p("clip.json"),
+            "--glb",
+            &p("source.glb"),
+        ]);
+        run(&[
+            "synth-clip",
+            "--kind",
+            "chair",
+            "--seed",
+            "5",
+            "--test-split",
+            "--out",
+            &p("other.bvh"),
+            "--glb",
+            &p("target.glb"),
+        ]);
+        Fixtures {
+            clip_json: std::fs::read_to_string(d.join("clip.json")).unwrap(),
+            clip_bvh: std::fs::read_to_string(d.join("clip.bvh")).unwrap(),
+            source_glb: std::fs::read(d.join("source.glb")).unwrap(),
+            target_glb: std::fs::read(d.join("target.glb")).unwrap(),
+            _dir: dir,
+        }
+    })
+}
+
+/// A running server; killed on drop.
+struct Server {
+    child: Child,
+    grpc: String,
+    http: String,
+}
+
+impl Server {
+    fn start(extra: &[&str]) -> Server {
+        let mut child = Command::new(BIN)
+            .args(["serve", "--models"])
+            .arg(models_dir())
+            .args([
+                "--grpc-addr",
+                "127.0.0.1:0",
+                "--http-addr",
+                "127.0.0.1:0",
+                "--log",
+                "text",
+                "--log-level",
+                "warn",
+            ])
+            .args(extra)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::inherit())
+            .spawn()
+            .expect("serve starts");
+        let mut lines = BufReader::new(child.stdout.take().unwrap()).lines();
+        let (mut grpc, mut http) = (None, None);
+        while grpc.is_none() || http.is_none() {
+            let line = lines
+                .next()
+                .unwrap_or_else(|| panic!("server exited before listening: {:?}", child.try_wait()))
+                .unwrap();
+            if let Some(a) = line.strip_prefix("grpc listening on ") {
+                grpc = Some(format!("http://{a}"));
+            } else if let Some(a) = line.strip_prefix("http listening on ") {
+                http = Some(format!("http://{a}"));
+            }
+        }
+        Server {
+            child,
+            grpc: grpc.unwrap(),
+            http: http.unwrap(),
+        }
+    }
+
+    async fn client(&self) -> RetargeterClient<Channel> {
+        let ch = Channel::from_shared(self.grpc.clone())
+            .unwrap()
+            .connect()
+            .await
+            .expect("connect");
+        RetargeterClient::new(ch)
+            .max_decoding_message_size(64 << 20)
+            .max_encoding_message_size(64 << 20)
+    }
+
+    fn sigterm(&self) {
+        let ok = Command::new("kill")
+            .args(["-TERM", &self.child.id().to_string()])
+            .status()
+            .unwrap()
+            .success();
+        assert!(ok);
+    }
+
+    /// Wait for the process to exit; its status.
+    fn wait_exit(&mut self, within: Duration) -> std::process::ExitStatus {
+        let t = Instant::now();
+        loop {
+            if let Some(s) = self.child.try_wait().unwrap() {
+                return s;
+            }
+            assert!(
+                t.elapsed() < within,
+                "server did not exit within {within:?}"
+            );
+            std::thread::sleep(Duration::from_millis(50));
+        }
+    }
+
+    async fn metric(&self, name: &str) -> f64 {
+        let text = reqwest::get(format!("{}/metrics", self.http))
+            .await
+            .unwrap()
+            .text()
+            .await
+            .unwrap();
+        text.lines()
+            .find_map(|l| l.strip_prefix(name)?.strip_prefix(' ')?.parse().ok())
+            .unwrap_or(0.0)
+    }
+}
+
+impl Drop for Server {
+    fn drop(&mut self) {
+        let _ = self.child.kill();
+        let _ = self.child.wait();
+    }
+}
+
+fn glb_upload(bytes: &[u8]) -> proto::SceneUpload {
+    proto::SceneUpload {
+        content: Some(proto::scene_upload::Content::File(proto::SceneFile {
+            data: bytes.to_vec().into(),
+            ..Default::default()
+        })),
+    }
+}
+
+async fn put(c: &mut RetargeterClient<Channel>, bytes: &[u8]) -> String {
+    c.put_scene(proto::PutSceneRequest {
+        scene: Some(glb_upload(bytes)),
+    })
+    .await
+    .expect("PutScene")
+    .into_inner()
+    .id
+}
+
+/// The fixture clip as source frames (world transforms of the canonical joints).
+fn source_frames() -> (f32, f32, Vec<Vec<proto::Transform>>) {
+    let clip = interfacerays::motion::json::read(&fixtures().clip_json).unwrap();
+    let frames = clip
+        .poses
+        .iter()
+        .map(|p| {
+            let g = clip.skeleton.forward(p);
+            (0..JOINT_COUNT)
+                .map(|i| proto::Transform {
+                    position: Some(proto::Vec3 {
+                        x: g.positions[i].x,
+                        y: g.positions[i].y,
+                        z: g.positions[i].z,
+                    }),
+                    rotation: Some(proto::Quat {
+                        x: g.rotations[i].x,
+                        y: g.rotations[i].y,
+                        z: g.rotations[i].z,
+                        w: g.rotations[i].w,
+                    }),
+                })
+                .collect()
+        })
+        .collect();
+    (clip.fps, clip.skeleton.height, frames)
+}
+
+fn by_id(id: &str) -> Option<proto::SceneRef> {
+    Some(proto::SceneRef {
+        scene: Some(proto::scene_ref::Scene::Id(id.to_string())),
+    })
+}
+
+fn start_msg(source: &str, target: &str, fps: f32, height: f32) -> proto::RetargetRequest {
+    proto::RetargetRequest {
+        message: Some(proto::retarget_request::Message::Start(
+            proto::RetargetStart {
+                source: by_id(source),
+                target: by_id(target),
+                skeleton: None,
+                coordinate_system: proto::CoordinateSystem::Gltf as i32,
+                fps,
+                options: Some(proto::RetargetOptions {
+                    height,
+                    ..Default::default()
+                }),
+            },
+        )),
+    }
+}
+
+fn frame_msg(index: u64, joints: Vec<proto::Transform>) -> proto::RetargetRequest {
+    proto::RetargetRequest {
+        message: Some(proto::retarget_request::Message::Frame(
+            proto::SourceFrame { index, joints },
+        )),
+    }
+}
+
+/// An open stream: a sender for requests and the response stream.
+struct Stream {
+    tx: mpsc::Sender<proto::RetargetRequest>,
+    rx: tonic::Streaming<proto::RetargetResponse>,
+}
+
+async fn open(c: &mut RetargeterClient<Channel>, first: proto::RetargetRequest) -> Stream {
+    let (tx, rx) = mpsc::channel(400);
+    tx.send(first).await.unwrap();
+    let rx = c
+        .retarget(ReceiverStream::new(rx))
+        .await
+        .expect("stream opens")
+        .into_inner();
+    Stream { tx, rx }
+}
+
+/// The stream's next frame, or the status that ended it.
+async fn next_frame(s: &mut Stream) -> Result<Option<proto::RetargetedFrame>, tonic::Status> {
+    loop {
+        match s.rx.message().await? {
+            None => return Ok(None),
+            Some(proto::RetargetResponse {
+                message: Some(proto::retarget_response::Message::Frame(f)),
+            }) => return Ok(Some(f)),
+            Some(_) => continue,
+        }
+    }
+}
+
+fn finite(v: &Option<proto::Vec3>) -> bool {
+    v.as_ref()
+        .is_some_and(|v| v.x.is_finite() && v.y.is_finite() && v.z.is_finite())
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn stream_of_300_frames_is_answered_in_order_and_sits_on_the_target_chair() {
+    let f = fixtures();
+    let server = Server::start(&[]);
+    let mut c = server.client().await;
+    let (source, target) = (
+        put(&mut c, &f.source_glb).await,
+        put(&mut c, &f.target_glb).await,
+    );
+    let info = c
+        .put_scene(proto::PutSceneRequest {
+            scene: Some(glb_upload(&f.target_glb)),
+        })
+        .await
+        .unwrap()
+        .into_inner();
+    assert!(
+        info.cached,
+        "second upload of the same scene is a cache hit"
+    );
+    let tb = info.info.unwrap();
+    let (lo, hi) = (tb.bounds_min.unwrap(), tb.bounds_max.unwrap());
+
+    let (fps, height, frames) = source_frames();
+    let n = 300.min(frames.len());
+    assert!(n >= 150, "fixture clip too short: {}", frames.len());
+    let mut s = open(&mut c, start_msg(&source, &target, fps, height)).await;
+    match s.rx.message().await.unwrap() {
+        Some(proto::RetargetResponse {
+            message: Some(proto::retarget_response::Message::Started(st)),
+        }) => {
+            assert_eq!(st.target_scene_id, target);
+            assert_eq!(st.joint_names.len(), JOINT_COUNT);
+        }
+        other => panic!("first response must be `started`: {other:?}"),
+    }
+    let sender = {
+        let tx = s.tx.clone();
+        let frames = frames.clone();
+        tokio::spawn(async move {
+            for (i, j) in frames.into_iter().take(n).enumerate() {
+                tx.send(frame_msg(i as u64, j)).await.unwrap();
+            }
+        })
+    };
+    let mut seated = 0;
+    let mut seated_on_target = 0;
+    for i in 0..n {
+        let fr = next_frame(&mut s)
+            .await
+            .expect("no error")
+            .expect("a frame");
+        assert_eq!(fr.index, i as u64, "responses in order");
+        assert_eq!(fr.local_rotations.len(), JOINT_COUNT);
+        assert_eq!(fr.world.len(), JOINT_COUNT);
+        assert_eq!(fr.key_pose.len(), 15);
+        assert!(finite(&fr.hips), "frame {i}: hips not finite");
+        assert!(fr.world.iter().all(|t| finite(&t.position)));
+        assert_eq!(fr.source_contacts.len(), 6);
+        let t = fr.timings.unwrap();
+        assert!(t.total_us >= t.solve_us);
+        // Pelvis on the seat while seated: when the source pelvis sits on its chair, the
+        // retargeted hips are over the target chair, at sitting height.
+        let base = &fr.source_contacts[0];
+        assert_eq!(base.effector, "base");
+        if base.label == proto::Label::Chair as i32 {
+            seated += 1;
+            let h = fr.hips.unwrap();
+            let margin = 0.25;
+            if h.x > lo.x - margin
+                && h.x < hi.x + margin
+                && h.z > lo.z - margin
+                && h.z < hi.z + margin
+                && h.y > 0.2
+                && h.y < hi.y + 0.5
+            {
+                seated_on_target += 1;
+            }
+        }
+    }
+    sender.await.unwrap();
+    drop(std::mem::replace(&mut s.tx, mpsc::channel(1).0));
+    assert!(
+        next_frame(&mut s).await.unwrap().is_none(),
+        "exactly one response per frame"
+    );
+    assert!(
+        seated > 10,
+        "the fixture clip sits down ({seated} seated frames)"
+    );
+    assert!(
+        seated_on_target * 10 >= seated * 8,
+        "hips over the target chair in only {seated_on_target} of {seated} seated frames"
+    );
+    assert_eq!(server.metric("interfacerays_sessions_active").await, 0.0);
+}
+
+async fn post(url: String, ct: &str, body: Vec<u8>, accept: Option<&str>) -> reqwest::Response {
+    let mut r = reqwest::Client::new()
+        .post(url)
+        .header("content-type", ct)
+        .body(body);
+    if let Some(a) = accept {
+        r = r.header("accept", a);
+    }
+    r.send().await.unwrap()
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn rest_round_trips_in_json_and_bvh() {
+    let f = fixtures();
+    let server = Server::start(&[]);
+    let h = &server.http;
+    let r = post(
+        format!("{h}/v1/scenes"),
+        "model/gltf-binary",
+        f.source_glb.clone(),
+        None,
+    )
+    .await;
+    assert_eq!(r.status(), 201);
+    let source = r.json::<serde_json::Value>().await.unwrap()["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let r = post(
+        format!("{h}/v1/scenes"),
+        "model/gltf-binary",
+        f.source_glb.clone(),
+        None,
+    )
+    .await;
+    assert_eq!(r.status(), 200, "second upload is cached");
+    let r = post(
+        format!("{h}/v1/scenes"),
+        "model/gltf-binary",
+        f.target_glb.clone(),
+        None,
+    )
+    .await;
+    let target = r.json::<serde_json::Value>().await.unwrap()["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let r = reqwest::get(format!("{h}/v1/scenes/{target}"))
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 200);
+    assert!(
+        r.json::<serde_json::Value>().await.unwrap()["triangles"]
+            .as_u64()
+            .unwrap()
+            > 0
+    );
+
+    let n_in = interfacerays::motion::json::read(&f.clip_json)
+        .unwrap()
+        .poses
+        .len();
+    let url = format!("{h}/v1/retarget?source={source}&target={target}");
+    // JSON in, JSON out.
+    let r = post(
+        url.clone(),
+        "application/json",
+        f.clip_json.clone().into_bytes(),
+        None,
+    )
+    .await;
+    assert_eq!(r.status(), 200, "{:?}", r.text().await);
+    let out =
+        interfacerays::motion::json::read(&r.text().await.unwrap()).expect("motion JSON back");
+    assert_eq!(out.poses.len(), n_in);
+    // JSON in, BVH out.
+    let r = post(
+        url.clone(),
+        "application/json",
+        f.clip_json.clone().into_bytes(),
+        Some("application/x-bvh"),
+    )
+    .await;
+    assert_eq!(r.status(), 200);
+    assert_eq!(r.headers()["content-type"], "application/x-bvh");
+    let bvh =
+        interfacerays::motion::bvh::parse("response", &r.text().await.unwrap()).expect("BVH back");
+    assert_eq!(bvh.frames.len(), n_in);
+    // BVH in, JSON out.
+    let r = post(
+        url,
+        "application/x-bvh",
+        f.clip_bvh.clone().into_bytes(),
+        None,
+    )
+    .await;
+    assert_eq!(r.status(), 200);
+    let out = interfacerays::motion::json::read(&r.text().await.unwrap()).unwrap();
+    assert_eq!(out.poses.len(), n_in);
+    let hips = out.poses[n_in / 2].hips;
+    assert!(hips.is_finite() && hips.y > 0.2 && hips.y < 1.5, "{hips}");
+
+    let info: serde_json::Value = reqwest::get(format!("{h}/v1/info"))
+        .await
+        .unwrap()
+        .json()
+        .await
+        .unwrap();
+    assert!(
+        info["backend"].is_string() && info["limits"]["max_sessions"].is_u64(),
+        "{info}"
+    );
+    assert_eq!(
+        reqwest::get(format!("{h}/healthz")).await.unwrap().status(),
+        200
+    );
+    assert_eq!(
+        reqwest::get(format!("{h}/readyz")).await.unwrap().status(),
+        200
+    );
+    let metrics = reqwest::get(format!("{h}/metrics"))
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap();
+    for name in [
+        "interfacerays_frame_stage_seconds_bucket{stage=\"solve\"",
+        "interfacerays_batch_size_bucket",
+        "interfacerays_scene_cache_hits_total",
+        "interfacerays_sessions_active",
+    ] {
+        assert!(metrics.contains(name), "metrics lack {name}");
+    }
+    let yaml = reqwest::get(format!("{h}/openapi.yaml"))
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap();
+    assert!(yaml.contains("/v1/retarget"));
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn bad_inputs_get_clear_statuses_and_the_server_stays_healthy() {
+    let f = fixtures();
+    let server = Server::start(&["--max-message-bytes", "4MiB"]);
+    let h = &server.http;
+    let mut c = server.client().await;
+
+    // Malformed meshes: HTTP problem+json, gRPC INVALID_ARGUMENT naming the field.
+    let r = post(
+        format!("{h}/v1/scenes"),
+        "model/gltf-binary",
+        b"glTF\x02\0\0\0broken".to_vec(),
+        None,
+    )
+    .await;
+    assert_eq!(r.status(), 400);
+    assert_eq!(r.headers()["content-type"], "application/problem+json");
+    let p: serde_json::Value = r.json().await.unwrap();
+    assert_eq!(p["field"], "body", "{p}");
+    let doc = serde_json::json!({"meshes": [{"label": "chair", "positions": [[0,0,0],[1,0,0],[0,0,1]], "triangles": [[0,1,9]]}]});
+    let r = post(
+        format!("{h}/v1/scenes"),
+        "application/json",
+        doc.to_string().into_bytes(),
+        None,
+    )
+    .await;
+    assert_eq!(r.status(), 400);
+    let e = c
+        .put_scene(proto::PutSceneRequest {
+            scene: Some(proto::SceneUpload {
+                content: Some(proto::scene_upload::Content::Meshes(proto::SceneMeshes {
+                    meshes: vec![proto::Mesh {
+                        name: "seat".into(),
+                        label: proto::Label::Chair as i32,
+                        positions: vec![0.0, 0.0, 0.0, 1.0, f32::NAN, 0.0, 0.0, 0.0, 1.0],
+                        indices: vec![0, 1, 2],
+                    }],
+                })),
+            }),
+        })
+        .await
+        .unwrap_err();
+    assert_eq!(e.code(), tonic::Code::InvalidArgument);
+    assert!(
+        e.message().contains("seat") && e.message().contains("scene"),
+        "{}",
+        e.message()
+    );
+
+    // Oversize message.
+    let e = c
+        .put_scene(proto::PutSceneRequest {
+            scene: Some(glb_upload(&vec![0u8; 5 << 20])),
+        })
+        .await
+        .unwrap_err();
+    assert!(
+        matches!(
+            e.code(),
+            tonic::Code::OutOfRange | tonic::Code::ResourceExhausted
+        ),
+        "{e:?}"
+    );
+    assert!(e.message().contains("too large"), "{}", e.message());
+
+    let source = put(&mut c, &f.source_glb).await;
+    let target = put(&mut c, &f.target_glb).await;
+    let (fps, height, frames) = source_frames();
+
+    // Unknown scene id: NOT_FOUND, saying to upload again.
+    let mut s = open(&mut c, start_msg(&"0".repeat(64), &target, fps, height)).await;
+    let e = next_frame(&mut s).await.unwrap_err();
+    assert_eq!(e.code(), tonic::Code::NotFound);
+    assert!(e.message().contains("upload it again"), "{}", e.message());
+
+    // Wrong coordinate system enum.
+    let mut start = start_msg(&source, &target, fps, height);
+    if let Some(proto::retarget_request::Message::Start(s)) = &mut start.message {
+        s.coordinate_system = 42;
+    }
+    let mut s = open(&mut c, start).await;
+    let e = next_frame(&mut s).await.unwrap_err();
+    assert_eq!(e.code(), tonic::Code::InvalidArgument);
+    assert!(
+        e.message().contains("start.coordinate_system"),
+        "{}",
+        e.message()
+    );
+
+    // A frame before `start`.
+    let mut s = open(&mut c, frame_msg(0, frames[0].clone())).await;
+    let e = next_frame(&mut s).await.unwrap_err();
+    assert_eq!(e.code(), tonic::Code::InvalidArgument);
+
+    // NaN joint.
+    let mut s = open(&mut c, start_msg(&source, &target, fps, height)).await;
+    let mut bad = frames[0].clone();
+    bad[10].position.as_mut().unwrap().x = f32::NAN;
+    s.tx.send(frame_msg(0, bad)).await.unwrap();
+    let e = next_frame(&mut s).await.unwrap_err();
+    assert_eq!(e.code(), tonic::Code::InvalidArgument);
+    assert!(
+        e.message().contains("frame.joints[10].position"),
+        "{}",
+        e.message()
+    );
+
+    // Skipped and repeated frame indices: the good frames are answered, then the status.
+    for (second, what) in [(2u64, "skipped"), (0u64, "repeated")] {
+        let mut s = open(&mut c, start_msg(&source, &target, fps, height)).await;
+        s.tx.send(frame_msg(0, frames[0].clone())).await.unwrap();
+        s.tx.send(frame_msg(second, frames[1].clone()))
+            .await
+            .unwrap();
+        let first = next_frame(&mut s).await.unwrap().unwrap();
+        assert_eq!(first.index, 0);
+        let e = next_frame(&mut s).await.unwrap_err();
+        assert_eq!(e.code(), tonic::Code::InvalidArgument, "{what}");
+        assert!(
+            e.message().contains("frame.index"),
+            "{what}: {}",
+            e.message()
+        );
+    }
+
+    // Unknown id over HTTP.
+    let r = post(
+        format!("{h}/v1/retarget?source={}&target={target}", "1".repeat(64)),
+        "application/json",
+        f.clip_json.clone().into_bytes(),
+        None,
+    )
+    .await;
+    assert_eq!(r.status(), 404);
+    let p: serde_json::Value = r.json().await.unwrap();
+    assert_eq!(p["field"], "source");
+
+    // Still healthy, and a good stream still works.
+    assert_eq!(
+        reqwest::get(format!("{h}/healthz")).await.unwrap().status(),
+        200
+    );
+    let mut s = open(&mut c, start_msg(&source, &target, fps, height)).await;
+    for i in 0..5 {
+        s.tx.send(frame_msg(i, frames[i as usize].clone()))
+            .await
+            .unwrap();
+    }
+    for i in 0..5 {
+        assert_eq!(next_frame(&mut s).await.unwrap().unwrap().index, i);
+    }
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn client_disconnect_mid_stream_frees_the_session() {
+    let f = fixtures();
+    let server = Server::start(&["--max-sessions", "1"]);
+    let mut c = server.client().await;
+    let (source, target) = (
+        put(&mut c, &f.source_glb).await,
+        put(&mut c, &f.target_glb).await,
+    );
+    let (fps, height, frames) = source_frames();
+    {
+        let mut c2 = server.client().await;
+        let mut s = open(&mut c2, start_msg(&source, &target, fps, height)).await;
+        for i in 0..10 {
+            s.tx.send(frame_msg(i, frames[i as usize].clone()))
+                .await
+                .unwrap();
+        }
+        for _ in 0..3 {
+            next_frame(&mut s).await.unwrap().unwrap();
+        }
+        assert_eq!(server.metric("interfacerays_sessions_active").await, 1.0);
+        // The only session slot is taken: the next stream is shed, with a retry hint.
+        let (_tx, rx) = mpsc::channel::<proto::RetargetRequest>(1);
+        let e = c.retarget(ReceiverStream::new(rx)).await.unwrap_err();
+        assert_eq!(e.code(), tonic::Code::ResourceExhausted, "{e:?}");
+        assert!(e.metadata().get("retry-after").is_some());
+        // Dropping the stream and its channel resets it mid-stream.
+    }
+    let t = Instant::now();
+    while server.metric("interfacerays_sessions_active").await != 0.0 {
+        assert!(t.elapsed() < Duration::from_secs(10), "session not freed");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+    // The freed slot serves a new stream.
+    let mut s = open(&mut c, start_msg(&source, &target, fps, height)).await;
+    s.tx.send(frame_msg(0, frames[0].clone())).await.unwrap();
+    assert_eq!(next_frame(&mut s).await.unwrap().unwrap().index, 0);
+    assert_eq!(
+        reqwest::get(format!("{}/healthz", server.http))
+            .await
+            .unwrap()
+            .status(),
+        200
+    );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn api_key_is_required_on_both_transports() {
+    let f = fixtures();
+    let server = Server::start(&["--api-key", "s3cret"]);
+    let h = &server.http;
+    let mut c = server.client().await;
+    let e = c
+        .put_scene(proto::PutSceneRequest {
+            scene: Some(glb_upload(&f.source_glb)),
+        })
+        .await
+        .unwrap_err();
+    assert_eq!(e.code(), tonic::Code::Unauthenticated);
+    let mut req = tonic::Request::new(proto::PutSceneRequest {
+        scene: Some(glb_upload(&f.source_glb)),
+    });
+    req.metadata_mut()
+        .insert("authorization", "Bearer s3cret".parse().unwrap());
+    assert!(c.put_scene(req).await.is_ok());
+    // gRPC health stays open for probes.
+    let mut health = tonic_health::pb::health_client::HealthClient::new(
+        Channel::from_shared(server.grpc.clone())
+            .unwrap()
+            .connect()
+            .await
+            .unwrap(),
+    );
+    let r = health
+        .check(tonic_health::pb::HealthCheckRequest {
+            service: "interfacerays.v1.Retargeter".into(),
+        })
+        .await
+        .unwrap()
+        .into_inner();
+    assert_eq!(
+        r.status,
+        tonic_health::pb::health_check_response::ServingStatus::Serving as i32
+    );
+
+    let r = post(
+        format!("{h}/v1/scenes"),
+        "model/gltf-binary",
+        f.source_glb.clone(),
+        None,
+    )
+    .await;
+    assert_eq!(r.status(), 401);
+    assert_eq!(r.headers()["content-type"], "application/problem+json");
+    let r = reqwest::Client::new()
+        .get(format!("{h}/v1/info"))
+        .header("x-api-key", "s3cret")
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 200);
+    assert_eq!(
+        reqwest::get(format!("{h}/healthz")).await.unwrap().status(),
+        200
+    );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn sigterm_drains_without_losing_a_received_frame() {
+    let f = fixtures();
+    let mut server = Server::start(&["--drain-grace", "3s"]);
+    let mut c = server.client().await;
+    let (source, target) = (
+        put(&mut c, &f.source_glb).await,
+        put(&mut c, &f.target_glb).await,
+    );
+    let (fps, height, frames) = source_frames();
+    let period = Duration::from_secs_f32(1.0 / 30.0);
+
+    // A: a finite clip of 60 frames that ends inside the grace period.
+    // B: streams until the server ends it.
+    let mut a = open(&mut c, start_msg(&source, &target, fps, height)).await;
+    let mut b = open(&mut c, start_msg(&source, &target, fps, height)).await;
+    let a_tx = std::mem::replace(&mut a.tx, mpsc::channel(1).0);
+    let b_tx = std::mem::replace(&mut b.tx, mpsc::channel(1).0);
+    let fa = frames.clone();
+    let send_a = tokio::spawn(async move {
+        for i in 0..60u64 {
+            a_tx.send(frame_msg(i, fa[i as usize % fa.len()].clone()))
+                .await
+                .unwrap();
+            tokio::time::sleep(period).await;
+        }
+    });
+    let fb = frames.clone();
+    let send_b = tokio::spawn(async move {
+        let mut i = 0u64;
+        while b_tx
+            .send(frame_msg(i, fb[i as usize % fb.len()].clone()))
+            .await
+            .is_ok()
+        {
+            i += 1;
+            tokio::time::sleep(period).await;
+            if i > 10_000 {
+                break;
+            }
+        }
+    });
+    let recv_b = tokio::spawn(async move {
+        let mut got = Vec::new();
+        let end = loop {
+            match next_frame(&mut b).await {
+                Ok(Some(f)) => got.push(f.index),
+                Ok(None) => break None,
+                Err(e) => break Some(e),
+            }
+        };
+        (got, end)
+    });
+    // SIGTERM after A's 15th answer.
+    let mut a_got = Vec::new();
+    for _ in 0..15 {
+        a_got.push(next_frame(&mut a).await.unwrap().unwrap().index);
+    }
+    server.sigterm();
+    loop {
+        match next_frame(&mut a).await {
+            Ok(Some(f)) => a_got.push(f.index),
+            Ok(None) => break,
+            Err(e) => panic!("stream A ended with {e:?} after {} frames", a_got.len()),
+        }
+    }
+    send_a.await.unwrap();
+    assert_eq!(
+        a_got,
+        (0..60).collect::<Vec<_>>(),
+        "every frame of A answered, in order"
+    );
+
+    let (b_got, b_end) = recv_b.await.unwrap();
+    send_b.abort();
+    assert!(
+        b_got.len() > 15,
+        "B went on during the grace period: {}",
+        b_got.len()
+    );
+    assert_eq!(
+        b_got,
+        (0..b_got.len() as u64).collect::<Vec<_>>(),
+        "B answered in order"
+    );
+    let e = b_end.expect("B ends with a status");
+    assert_eq!(e.code(), tonic::Code::Unavailable, "{e:?}");
+    assert!(
+        e.message().contains("every frame received was answered"),
+        "{}",
+        e.message()
+    );
+    let status = server.wait_exit(Duration::from_secs(20));
+    assert!(status.success(), "drained server exits 0: {status:?}");
+}
