@@ -7,6 +7,7 @@ pub mod cli;
 pub mod infer;
 pub mod motion;
 pub mod render;
+pub mod retarget;
 pub mod scene;
 pub mod sensing;
 pub mod server;

@@ -83,6 +83,10 @@ pub struct Args {
     /// ONNX Runtime shared library (for --backend onnxruntime).
     #[arg(long, env = "ORT_DYLIB_PATH")]
     pub ort_dylib: Option<PathBuf>,
+    /// ONNX Runtime intra-op threads per decoder (batching across sessions gives the
+    /// throughput; 1 suits a busy machine).
+    #[arg(long, env = "IR_ORT_THREADS", default_value_t = 1)]
+    pub ort_threads: usize,
     /// HTTP listen address (REST, probes, /metrics, /openapi.yaml).
     #[arg(long, env = "IR_HTTP_ADDR", default_value = "0.0.0.0:8080")]
     pub http_addr: SocketAddr,
@@ -265,6 +269,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         BackendArg::Tract => Backend::Tract,
         BackendArg::Onnxruntime => Backend::OnnxRuntime {
             dylib: a.ort_dylib.clone(),
+            threads: a.ort_threads,
         },
     };
     let models = Models::load(&a.models, &backend)
