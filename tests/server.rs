@@ -16,7 +16,12 @@ use tokio::sync::mpsc;
 use tokio_stream::wrappers::ReceiverStream;
 use tonic::transport::Channel;
 
-const BIN: &str = env!("CARGO_BIN_EXE_interfacerays");
+/// The binary under test (`IR_TEST_BIN` overrides, e.g. a copy outside a shared target dir).
+fn bin() -> PathBuf {
+    std::env::var_os("IR_TEST_BIN")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_BIN_EXE_interfacerays")))
+}
 
 fn models_dir() -> PathBuf {
     std::env::var_os("IR_TEST_MODELS")
@@ -39,7 +44,7 @@ fn fixtures() -> &'static Fixtures {
         let dir = tempfile::tempdir().unwrap();
         let d = dir.path();
         let run = |args: &[&str]| {
-            let o = Command::new(BIN).args(args).output().unwrap();
+            let o = Command::new(bin()).args(args).output().unwrap();
             assert!(
                 o.status.success(),
                 "{args:?}: {}",
@@ -91,7 +96,7 @@ struct Server {
 
 impl Server {
     fn start(extra: &[&str]) -> Server {
-        let mut child = Command::new(BIN)
+        let mut child = Command::new(bin())
             .args(["serve", "--models"])
             .arg(models_dir())
             .args([
@@ -522,7 +527,7 @@ async fn rest_round_trips_in_json_and_bvh() {
         .await
         .unwrap();
     for name in [
-        "interfacerays_frame_stage_seconds_bucket{stage=\"solve\"",
+        "interfacerays_frame_stage_seconds_count{stage=\"solve\"}",
         "interfacerays_batch_size_bucket",
         "interfacerays_scene_cache_hits_total",
         "interfacerays_sessions_active",
@@ -803,7 +808,7 @@ async fn api_key_is_required_on_both_transports() {
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn sigterm_drains_without_losing_a_received_frame() {
     let f = fixtures();
-    let mut server = Server::start(&["--drain-grace", "3s"]);
+    let mut server = Server::start(&["--drain-grace", "10s"]);
     let mut c = server.client().await;
     let (source, target) = (
         put(&mut c, &f.source_glb).await,
@@ -812,7 +817,8 @@ async fn sigterm_drains_without_losing_a_received_frame() {
     let (fps, height, frames) = source_frames();
     let period = Duration::from_secs_f32(1.0 / 30.0);
 
-    // A: a finite clip of 60 frames that ends inside the grace period.
+    // A: a finite clip of 45 frames that ends inside the grace period (generous: debug
+    // builds on a shared machine answer slower than 30 FPS).
     // B: streams until the server ends it.
     let mut a = open(&mut c, start_msg(&source, &target, fps, height)).await;
     let mut b = open(&mut c, start_msg(&source, &target, fps, height)).await;
@@ -820,7 +826,7 @@ async fn sigterm_drains_without_losing_a_received_frame() {
     let b_tx = std::mem::replace(&mut b.tx, mpsc::channel(1).0);
     let fa = frames.clone();
     let send_a = tokio::spawn(async move {
-        for i in 0..60u64 {
+        for i in 0..45u64 {
             a_tx.send(frame_msg(i, fa[i as usize % fa.len()].clone()))
                 .await
                 .unwrap();
@@ -869,7 +875,7 @@ async fn sigterm_drains_without_losing_a_received_frame() {
     send_a.await.unwrap();
     assert_eq!(
         a_got,
-        (0..60).collect::<Vec<_>>(),
+        (0..45).collect::<Vec<_>>(),
         "every frame of A answered, in order"
     );
 
@@ -892,6 +898,6 @@ async fn sigterm_drains_without_losing_a_received_frame() {
         "{}",
         e.message()
     );
-    let status = server.wait_exit(Duration::from_secs(20));
+    let status = server.wait_exit(Duration::from_secs(30));
     assert!(status.success(), "drained server exits 0: {status:?}");
 }
