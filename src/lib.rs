@@ -10,6 +10,7 @@ pub mod render;
 pub mod retarget;
 pub mod scene;
 pub mod sensing;
+pub mod server;
 pub mod skeleton;
 pub mod solve;
 pub mod synth;

@@ -6,6 +6,7 @@
 //! server can batch across sessions and tests can count calls. Blocking: run it on a dedicated
 //! thread pool, never on an async runtime thread.
 
+pub mod batcher;
 pub mod metadata;
 pub mod onnx;
 
