@@ -53,9 +53,14 @@ fn pipeline(c: &mut Criterion) {
     for b in [1usize, 8, 32] {
         let rows: Vec<&Condition> = conds.iter().take(b).collect();
         let mut flat = Vec::new();
-        let iiw = m.iiw_decoder().expect("the shipped pair has an IIW decoder");
+        let iiw = m
+            .iiw_decoder()
+            .expect("the shipped pair has an IIW decoder");
         g.bench_with_input(BenchmarkId::new("iiw", b), &b, |bench, _| {
-            bench.iter(|| iiw.run(black_box(&rows), &[], |c| &c.z_iiw, &mut flat).unwrap())
+            bench.iter(|| {
+                iiw.run(black_box(&rows), &[], |c| &c.z_iiw, &mut flat)
+                    .unwrap()
+            })
         });
         let mut out: Vec<Generated> = Vec::new();
         m.generate(&rows, &mut out).unwrap();

@@ -77,7 +77,10 @@ fn retargets_a_bvh_clip_onto_another_scene_on_the_input_rig() {
         "90",
         "--quiet",
     ]);
-    assert!(stdout.contains("FPS onto") && stdout.contains("variant ours"), "{stdout}");
+    assert!(
+        stdout.contains("FPS onto") && stdout.contains("variant ours"),
+        "{stdout}"
+    );
     assert_eq!(joint_names(&out), joint_names(&src_bvh));
     let src_frames = std::fs::read_to_string(&src_bvh).unwrap();
     let out_frames = std::fs::read_to_string(&out).unwrap();
@@ -169,13 +172,32 @@ fn onnxruntime_backend_matches_tract() {
     let dir = tempfile::tempdir().unwrap();
     let (src_bvh, src_glb) = synth_clip(dir.path(), "chair", "5", "src");
     let run = |backend: &str| {
-        let out = dir.path().join(format!("{backend}.bvh")).display().to_string();
+        let out = dir
+            .path()
+            .join(format!("{backend}.bvh"))
+            .display()
+            .to_string();
         let json = dir.path().join(format!("{backend}.json"));
         ok(&[
-            "retarget", "--source-clip", &src_bvh, "--source-scene", &src_glb, "--target-scene", &src_glb,
-            "--out", &out, "--json", json.to_str().unwrap(), "--backend", backend, "--ort-dylib", &dylib, "--quiet",
+            "retarget",
+            "--source-clip",
+            &src_bvh,
+            "--source-scene",
+            &src_glb,
+            "--target-scene",
+            &src_glb,
+            "--out",
+            &out,
+            "--json",
+            json.to_str().unwrap(),
+            "--backend",
+            backend,
+            "--ort-dylib",
+            &dylib,
+            "--quiet",
         ]);
-        let v: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap();
+        let v: serde_json::Value =
+            serde_json::from_str(&std::fs::read_to_string(json).unwrap()).unwrap();
         v
     };
     let (a, b) = (run("tract"), run("onnxruntime"));
@@ -186,7 +208,11 @@ fn onnxruntime_backend_matches_tract() {
             .iter()
             .map(|f| {
                 let h = &f["hips"];
-                [h[0].as_f64().unwrap(), h[1].as_f64().unwrap(), h[2].as_f64().unwrap()]
+                [
+                    h[0].as_f64().unwrap(),
+                    h[1].as_f64().unwrap(),
+                    h[2].as_f64().unwrap(),
+                ]
             })
             .collect()
     };
@@ -195,7 +221,12 @@ fn onnxruntime_backend_matches_tract() {
     let worst = ha
         .iter()
         .zip(&hb)
-        .map(|(p, q)| ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt())
+        .map(|(p, q)| {
+            ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2) + (p[2] - q[2]).powi(2)).sqrt()
+        })
         .fold(0.0, f64::max);
-    assert!(worst < 0.01, "hips differ by up to {worst} m between backends");
+    assert!(
+        worst < 0.01,
+        "hips differ by up to {worst} m between backends"
+    );
 }
