@@ -4,6 +4,7 @@
 //! The core (`skeleton`, `scene`, `sensing`) is pure and synchronous; pictures live in `render`.
 
 pub mod cli;
+pub mod eval;
 pub mod motion;
 pub mod render;
 pub mod scene;
