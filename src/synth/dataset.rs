@@ -232,7 +232,30 @@ fn attempt(
     Ok((clip, bound, report, scene))
 }
 
-fn make_single(seed: u64, split: Split, index: usize) -> Result<Made, DatasetError> {
+/// A clip as the dataset writer makes it, before its features are computed: what evaluation
+/// regenerates (the shards hold features only, not poses or scenes).
+pub struct Regenerated {
+    /// Its manifest entry; `id` and `first_frame` are set by [`regenerate_test`] and
+    /// [`regenerate_pairs`] to the position within the split, not the manifest's global id.
+    pub meta: ClipMeta,
+    pub layout: Layout,
+    pub clip: Clip,
+    pub scene: crate::scene::Scene,
+    rejections: Vec<String>,
+}
+
+impl Regenerated {
+    fn into_made(self) -> Made {
+        let features = clip_features(&self.clip, &self.scene);
+        Made {
+            meta: self.meta,
+            features,
+            rejections: self.rejections,
+        }
+    }
+}
+
+fn make_single(seed: u64, split: Split, index: usize) -> Result<Regenerated, DatasetError> {
     let stream = if split == Split::Train { 1 } else { 2 };
     let mut rejections = Vec::new();
     // The layout kind is fixed per clip (not per attempt), so hard kinds keep their share of
@@ -249,7 +272,6 @@ fn make_single(seed: u64, split: Split, index: usize) -> Result<Made, DatasetErr
         let script = sample_script(kind, split, &mut rng);
         match attempt(&script, &layout) {
             Ok((clip, bound, report, scene)) => {
-                let features = clip_features(&clip, &scene);
                 let meta = ClipMeta::new(
                     split_name(split),
                     &layout,
@@ -260,9 +282,11 @@ fn make_single(seed: u64, split: Split, index: usize) -> Result<Made, DatasetErr
                     a + 1,
                     None,
                 );
-                return Ok(Made {
+                return Ok(Regenerated {
                     meta,
-                    features,
+                    layout,
+                    clip,
+                    scene,
                     rejections,
                 });
             }
@@ -277,7 +301,7 @@ fn make_single(seed: u64, split: Split, index: usize) -> Result<Made, DatasetErr
     })
 }
 
-fn make_pair(seed: u64, index: usize) -> Result<[Made; 2], DatasetError> {
+fn make_pair(seed: u64, index: usize) -> Result<[Regenerated; 2], DatasetError> {
     let rule: PairRule = PAIR_RULES[index % PAIR_RULES.len()];
     let mut rejections = Vec::new();
     for a in 0..MAX_ATTEMPTS {
@@ -289,26 +313,25 @@ fn make_pair(seed: u64, index: usize) -> Result<[Made; 2], DatasetError> {
         match (s, t) {
             (Ok(s), Some(Ok(t))) => {
                 let out = [("source", src, s), ("target", dst, t)].map(
-                    |(role, layout, (clip, bound, report, scene))| {
-                        let features = clip_features(&clip, &scene);
-                        Made {
-                            meta: ClipMeta::new(
-                                "paired",
-                                &layout,
-                                script.clone(),
-                                bound,
-                                &clip,
-                                report,
-                                a + 1,
-                                Some(PairMeta {
-                                    pair_id: index as u32,
-                                    role,
-                                    rule: rule.name(),
-                                }),
-                            ),
-                            features,
-                            rejections: Vec::new(),
-                        }
+                    |(role, layout, (clip, bound, report, scene))| Regenerated {
+                        meta: ClipMeta::new(
+                            "paired",
+                            &layout,
+                            script.clone(),
+                            bound,
+                            &clip,
+                            report,
+                            a + 1,
+                            Some(PairMeta {
+                                pair_id: index as u32,
+                                role,
+                                rule: rule.name(),
+                            }),
+                        ),
+                        layout,
+                        clip,
+                        scene,
+                        rejections: Vec::new(),
                     },
                 );
                 let [mut first, second] = out;
@@ -325,6 +348,77 @@ fn make_pair(seed: u64, index: usize) -> Result<[Made; 2], DatasetError> {
         attempts: MAX_ATTEMPTS,
         reasons: rejections,
     })
+}
+
+/// The test split that [`generate`] writes for `seed` and `test_minutes`, clip for clip in
+/// manifest order (the same clips, layouts and poses; features are not computed), stopping
+/// early after `max_clips` clips when given.
+pub fn regenerate_test(
+    seed: u64,
+    test_minutes: f32,
+    max_clips: Option<usize>,
+) -> Result<Vec<Regenerated>, DatasetError> {
+    if !test_minutes.is_finite() || test_minutes < 0.0 {
+        return Err(DatasetError::TestMinutes(test_minutes));
+    }
+    let target = (test_minutes * 60.0 * FPS) as usize;
+    let max_clips = max_clips.unwrap_or(usize::MAX);
+    let batch = rayon::current_num_threads().max(1) * 2;
+    let (mut out, mut frames, mut index) = (Vec::new(), 0usize, 0usize);
+    // The same acceptance loop as `generate`: clips in index order while the split is short,
+    // dropped clips skipped.
+    while frames < target && out.len() < max_clips {
+        let made: Vec<Result<Regenerated, DatasetError>> = (index..index + batch)
+            .into_par_iter()
+            .map(|i| make_single(seed, Split::Test, i))
+            .collect();
+        index += batch;
+        for m in made {
+            if frames >= target || out.len() >= max_clips {
+                break;
+            }
+            match m {
+                Ok(mut m) => {
+                    m.meta.id = out.len() as u32;
+                    m.meta.first_frame = frames;
+                    frames += m.meta.frames;
+                    out.push(m);
+                }
+                Err(DatasetError::GaveUp { .. }) => {}
+                Err(e) => return Err(e),
+            }
+        }
+    }
+    Ok(out)
+}
+
+/// The paired split that [`generate`] writes for `seed` and `paired`: `[source, target]` per
+/// pair that was not dropped, in manifest order; only pairs `0..max_pairs` when given.
+pub fn regenerate_pairs(
+    seed: u64,
+    paired: usize,
+    max_pairs: Option<usize>,
+) -> Result<Vec<[Regenerated; 2]>, DatasetError> {
+    let n = paired.min(max_pairs.unwrap_or(usize::MAX));
+    let made: Vec<Result<[Regenerated; 2], DatasetError>> =
+        (0..n).into_par_iter().map(|i| make_pair(seed, i)).collect();
+    let (mut out, mut frames) = (Vec::new(), 0usize);
+    for m in made {
+        match m {
+            Ok(mut pair) => {
+                for c in &mut pair {
+                    c.meta.id = (2 * out.len()) as u32
+                        + u32::from(c.meta.pair.as_ref().is_some_and(|p| p.role == "target"));
+                    c.meta.first_frame = frames;
+                    frames += c.meta.frames;
+                }
+                out.push(pair);
+            }
+            Err(DatasetError::GaveUp { .. }) => {}
+            Err(e) => return Err(e),
+        }
+    }
+    Ok(out)
 }
 
 fn split_name(s: Split) -> &'static str {
@@ -555,7 +649,7 @@ pub fn generate(
         while sum.frames < target {
             let made: Vec<Result<Made, DatasetError>> = (index..index + batch)
                 .into_par_iter()
-                .map(|i| make_single(cfg.seed, split, i))
+                .map(|i| make_single(cfg.seed, split, i).map(Regenerated::into_made))
                 .collect();
             index += batch;
             for m in made {
@@ -590,7 +684,7 @@ pub fn generate(
         let mut sum = SplitSummary::default();
         let made: Vec<Result<[Made; 2], DatasetError>> = (0..cfg.paired)
             .into_par_iter()
-            .map(|i| make_pair(cfg.seed, i))
+            .map(|i| make_pair(cfg.seed, i).map(|p| p.map(Regenerated::into_made)))
             .collect();
         for m in made {
             match m {

@@ -25,6 +25,12 @@ fn files(dir: &Path) -> BTreeMap<String, Vec<u8>> {
         .collect()
 }
 
+/// A value as JSON through text, as the manifest holds it (f32 → f64 directly prints other
+/// digits).
+fn via_text<T: Serialize>(v: &T) -> serde_json::Value {
+    serde_json::from_str(&serde_json::to_string(v).unwrap()).unwrap()
+}
+
 #[test]
 fn same_seed_same_bytes_and_layout_matches_sensing() {
     let a = tempfile::tempdir().unwrap();
@@ -93,6 +99,25 @@ fn same_seed_same_bytes_and_layout_matches_sensing() {
                 <= super::super::check::MAX_FOOT_SLIDING as f64 + 1e-6
         );
     }
+
+    // Evaluation regenerates the test and paired splits clip for clip.
+    let test = regenerate_test(7, 0.1, None).unwrap();
+    let pairs = regenerate_pairs(7, 1, None).unwrap();
+    for (split, made) in [
+        ("test", test.iter().collect::<Vec<_>>()),
+        ("paired", pairs.iter().flatten().collect()),
+    ] {
+        let in_manifest: Vec<&serde_json::Value> =
+            clips.iter().filter(|c| c["split"] == split).collect();
+        assert_eq!(made.len(), in_manifest.len(), "{split}");
+        // Through text, as the manifest was (f32 → f64 directly prints other digits).
+        for (r, c) in made.iter().zip(in_manifest) {
+            assert_eq!(via_text(&r.meta.script), c["script"]);
+            assert_eq!(r.clip.len() as u64, c["frames"].as_u64().unwrap());
+            assert_eq!(via_text(&r.meta.layout_params), c["layout_params"]);
+        }
+    }
+    assert_eq!(regenerate_test(7, 0.1, Some(1)).unwrap().len(), 1);
 }
 
 #[test]
