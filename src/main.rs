@@ -22,6 +22,8 @@ enum Command {
     Render(cli::render::Args),
     /// Generate the synthetic dataset: safetensors shards + manifest.json (docs/DATA.md).
     Synth(cli::synth::Args),
+    /// Evaluate the Table-1 models on the regenerated test and paired sets: docs/EVAL.md.
+    Eval(cli::eval::Args),
     /// Make one synthesized clip: BVH (+ JSON, the furniture as GLB, a contact sheet).
     SynthClip(cli::synth_clip::Args),
 }
@@ -33,6 +35,7 @@ fn main() -> std::process::ExitCode {
         Command::Render(a) => cli::render::run(a),
         Command::Synth(a) => cli::synth::run(a),
         Command::SynthClip(a) => cli::synth_clip::run(a),
+        Command::Eval(a) => cli::eval::run(a),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

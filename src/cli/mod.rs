@@ -1,6 +1,7 @@
 //! Command handlers behind the binary's subcommands. Each subcommand file owns its clap
 //! arguments and its `run`; `scene_args` and `pose_args` hold what they share.
 
+pub mod eval;
 pub mod pose_args;
 pub mod rays;
 pub mod render;

@@ -1,0 +1,290 @@
+//! `eval`: run the six Table-1 models (and two references) on the regenerated test and paired
+//! sets and write docs/EVAL.md with renders beside it (docs/eval/*.png) and the raw numbers
+//! (docs/eval/metrics.json).
+
+use crate::eval::metrics::{FmdConfig, FmdReference};
+use crate::eval::report::{self, MODELS, Measured, Report};
+use crate::eval::{self, CopySource, EvalClip, EvalPair, Retargeter};
+use crate::sensing::keypose::KeyPose;
+use crate::synth::dataset::{regenerate_pairs, regenerate_test};
+use anyhow::Context;
+use indicatif::{ProgressBar, ProgressStyle};
+use std::path::{Path, PathBuf};
+
+#[derive(Debug, clap::Args)]
+pub struct Args {
+    /// The shipped models (Ours): a directory with iiw.onnx and keypose.onnx.
+    #[arg(long, default_value = "assets/models")]
+    pub models: PathBuf,
+    /// Directory with one exported model directory per other variant (ours_l, ours_il, voxel,
+    /// cylinder, voxel_cylinder); a missing one leaves its row empty with a note.
+    #[arg(long)]
+    pub variants_dir: Option<PathBuf>,
+    /// Synthesizer seed of the dataset (`synth --seed`).
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Test split length of the dataset (`synth --test-minutes`).
+    #[arg(long, default_value_t = 20.0)]
+    pub test_minutes: f32,
+    /// Paired clips of the dataset (`synth --paired`).
+    #[arg(long, default_value_t = 60)]
+    pub paired: usize,
+    /// Only the first N test clips and the first N pairs (quick runs).
+    #[arg(long)]
+    pub max_clips: Option<usize>,
+    /// Inference backend: tract (pure Rust) or onnxruntime (native, loaded at run time).
+    #[arg(long, default_value = "tract")]
+    pub backend: String,
+    /// libonnxruntime.so for --backend onnxruntime (else ORT_DYLIB_PATH).
+    #[arg(long)]
+    pub ort_dylib: Option<PathBuf>,
+    /// Report to write; renders and metrics.json go to `eval/` beside it.
+    #[arg(long, default_value = "docs/EVAL.md")]
+    pub out: PathBuf,
+    /// Pairs to render (source | ours | ground truth).
+    #[arg(long, default_value_t = 4)]
+    pub renders: usize,
+    /// Pixel size of one render panel.
+    #[arg(long, default_value_t = 220)]
+    pub render_size: u32,
+    /// Worker threads (default: all cores).
+    #[arg(long)]
+    pub threads: Option<usize>,
+}
+
+/// A retargeter for the model directory `dir`, or why there is none.
+fn model_retargeter(dir: &Path, a: &Args) -> Result<Box<dyn Retargeter>, String> {
+    if !dir.join("keypose.onnx").is_file() {
+        return Err(format!(
+            "not trained yet: no {}",
+            dir.join("keypose.onnx").display()
+        ));
+    }
+    let _ = (&a.backend, &a.ort_dylib);
+    Err("model inference is not in this build yet (waits for the infer/retarget merge)".into())
+}
+
+fn bar(len: usize, prefix: String) -> ProgressBar {
+    let style = ProgressStyle::with_template(
+        "{prefix:>24} [{bar:30}] {pos}/{len} frames {elapsed} eta {eta}",
+    )
+    .expect("valid template")
+    .progress_chars("=> ");
+    ProgressBar::new(len as u64)
+        .with_style(style)
+        .with_prefix(prefix)
+}
+
+fn write_atomic(path: &Path, bytes: &[u8]) -> anyhow::Result<()> {
+    if let Some(d) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        std::fs::create_dir_all(d).with_context(|| d.display().to_string())?;
+    }
+    let tmp = path.with_extension("tmp");
+    std::fs::write(&tmp, bytes).with_context(|| tmp.display().to_string())?;
+    std::fs::rename(&tmp, path).with_context(|| path.display().to_string())
+}
+
+pub fn run(a: Args) -> anyhow::Result<()> {
+    if let Some(n) = a.threads {
+        rayon::ThreadPoolBuilder::new()
+            .num_threads(n)
+            .build_global()
+            .context("--threads")?;
+    }
+    if !["tract", "onnxruntime"].contains(&a.backend.as_str()) {
+        anyhow::bail!(
+            "--backend: expected tract or onnxruntime, got '{}'",
+            a.backend
+        );
+    }
+    let t = std::time::Instant::now();
+    let test: Vec<EvalClip> = regenerate_test(a.seed, a.test_minutes, a.max_clips)?
+        .into_iter()
+        .map(EvalClip::new)
+        .collect();
+    let pairs: Vec<EvalPair> = regenerate_pairs(a.seed, a.paired, a.max_clips)?
+        .into_iter()
+        .map(|[s, t]| EvalPair {
+            source: EvalClip::new(s),
+            target: EvalClip::new(t),
+        })
+        .collect();
+    let test_frames: usize = test.iter().map(EvalClip::len).sum();
+    let paired_frames: usize = pairs.iter().map(|p| p.source.len()).sum();
+    eprintln!(
+        "regenerated {} test clips ({test_frames} frames) and {} pairs ({paired_frames} frames) in {:.1} s",
+        test.len(),
+        pairs.len(),
+        t.elapsed().as_secs_f32()
+    );
+    let keys: Vec<Vec<KeyPose>> = test.iter().map(EvalClip::key_poses).collect();
+    let refs: Vec<&[KeyPose]> = keys.iter().map(Vec::as_slice).collect();
+    let fmd = FmdReference::new(&refs, FmdConfig::default());
+
+    let run_one = |name: &str,
+                   r: &dyn Retargeter|
+     -> anyhow::Result<(Measured, Vec<eval::Output>)> {
+        let pb = bar(test_frames + paired_frames, name.to_string());
+        let inc = |n: usize| pb.inc(n as u64);
+        let (tm, _) = eval::eval_test(&test, fmd.as_ref(), r, &inc)
+            .with_context(|| format!("{name}: test set"))?;
+        let (pm, outs) =
+            eval::eval_paired(&pairs, r, &inc).with_context(|| format!("{name}: paired set"))?;
+        pb.finish_and_clear();
+        eprintln!(
+            "{name}: FMD {:?} FS {:.4} BI {:.4} | paired key-joint {:.2} cm, contacts {:.1} % ({:.0} s)",
+            tm.fmd,
+            tm.fs.value(),
+            tm.bi.value(),
+            pm.key_joint_error_cm.value(),
+            100.0 * pm.contact_agreement.value(),
+            tm.seconds + pm.seconds
+        );
+        let m = Measured {
+            test: Some(tm),
+            paired: Some(pm),
+            note: None,
+        };
+        Ok((m, outs))
+    };
+
+    let (copy_source, copy_outs) = run_one("copy source", &CopySource)?;
+    let (truth_paired, _) = eval::eval_paired(&pairs, &Truth(&pairs), &|_| {})?;
+
+    let mut models = Vec::new();
+    let mut render_outs: Option<(String, Vec<eval::Output>)> = None;
+    for row in &MODELS {
+        let dir = if row.variant == "ours" {
+            Some(a.models.clone())
+        } else {
+            a.variants_dir.as_ref().map(|d| d.join(row.variant))
+        };
+        let Some(dir) = dir else {
+            models.push(Measured {
+                note: Some("no --variants-dir".into()),
+                ..Default::default()
+            });
+            continue;
+        };
+        match model_retargeter(&dir, &a) {
+            Ok(r) => {
+                let (m, outs) = run_one(row.name, r.as_ref())?;
+                models.push(m);
+                if row.variant == "ours" {
+                    render_outs = Some((row.name.to_string(), outs));
+                }
+            }
+            Err(note) => {
+                eprintln!("{}: {note}", row.name);
+                models.push(Measured {
+                    note: Some(note),
+                    ..Default::default()
+                });
+            }
+        }
+    }
+
+    // Renders: Ours when it ran, else the copy-source reference.
+    let (render_name, render_outs) = match render_outs {
+        Some(x) => x,
+        None => ("copy source".to_string(), copy_outs),
+    };
+    let dir = a
+        .out
+        .parent()
+        .filter(|d| !d.as_os_str().is_empty())
+        .map_or(PathBuf::from("eval"), |d| d.join("eval"));
+    let mut renders = Vec::new();
+    let mut files = Vec::new();
+    for (k, i) in report::pick_pairs(&pairs, a.renders)
+        .into_iter()
+        .enumerate()
+    {
+        let p = &pairs[i];
+        let png = report::pair_sheet(p, &render_outs[i], &render_name, a.render_size)?;
+        let name = format!("pair-{k:02}.png");
+        let rule = p.source.meta.pair.as_ref().map_or("", |m| m.rule.as_str());
+        renders.push((
+            format!("eval/{name}"),
+            format!(
+                "{rule} (pair {}): source | {render_name} | ground truth",
+                p.source.meta.pair.as_ref().map_or(0, |m| m.pair_id)
+            ),
+        ));
+        files.push((dir.join(name), png));
+    }
+
+    let cut = a.max_clips.is_some_and(|n| n < a.paired.max(1));
+    let rep = Report {
+        command: std::env::args()
+            .map(|s| if s.contains(' ') { format!("'{s}'") } else { s })
+            .collect::<Vec<_>>()
+            .join(" ")
+            .replace(
+                std::env::args()
+                    .next()
+                    .as_deref()
+                    .unwrap_or("interfacerays"),
+                "interfacerays",
+            ),
+        seed: a.seed,
+        test_clips: test.len(),
+        test_frames,
+        pairs: pairs.len(),
+        paired_frames,
+        truncated: cut,
+        fmd: FmdConfig::default(),
+        fmd_windows: fmd.as_ref().map_or(0, |f| f.windows),
+        backend: a.backend.clone(),
+        models,
+        copy_source,
+        truth_paired: Some(truth_paired),
+        renders,
+    };
+    let json = serde_json::json!({
+        "seed": a.seed,
+        "test_clips": rep.test_clips,
+        "test_frames": rep.test_frames,
+        "pairs": rep.pairs,
+        "paired_frames": rep.paired_frames,
+        "fmd_config": rep.fmd,
+        "models": MODELS.iter().zip(&rep.models).map(|(r, m)| serde_json::json!({
+            "variant": r.variant, "test": m.test, "paired": m.paired, "note": m.note,
+        })).collect::<Vec<_>>(),
+        "copy_source": {"test": rep.copy_source.test, "paired": rep.copy_source.paired},
+        "ground_truth_paired": rep.truth_paired,
+    });
+    // Everything is computed before anything is written.
+    for (path, png) in &files {
+        write_atomic(path, png)?;
+    }
+    write_atomic(
+        &dir.join("metrics.json"),
+        serde_json::to_string_pretty(&json)?.as_bytes(),
+    )?;
+    write_atomic(&a.out, rep.markdown().as_bytes())?;
+    println!(
+        "wrote {} ({} renders) in {:.0} s",
+        a.out.display(),
+        files.len(),
+        t.elapsed().as_secs_f32()
+    );
+    Ok(())
+}
+
+/// The paired ground truth as a retargeter (its own contacts expected).
+struct Truth<'a>(&'a [EvalPair]);
+
+impl Retargeter for Truth<'_> {
+    fn retarget(&self, job: &eval::Job) -> anyhow::Result<eval::Output> {
+        let p = self
+            .0
+            .iter()
+            .find(|p| std::ptr::eq(&p.source, job.source_clip))
+            .context("not a pair of this set")?;
+        Ok(eval::Output {
+            global: p.target.global.clone(),
+            expected: p.target.contacts.clone(),
+        })
+    }
+}
