@@ -220,15 +220,12 @@ impl Report {
                     note(m)
                 );
             }
-            let _ = writeln!(s);
+            let _ = writeln!(
+                s,
+                "| *test clips themselves* | {} | – | – | – | reference, no model: FMD 0 by construction; the FS and BI of the synthetic ground truth |\n",
+                test_cells(&self.copy_source)
+            );
         }
-        let _ = writeln!(
-            s,
-            "Reference (no model): the test clips themselves — | {} | — the floor of FS and BI \
-             that the synthetic ground truth reaches (FMD 0 by construction).\n",
-            test_cells(&self.copy_source)
-        );
-
         let _ = writeln!(s, "## Paired set — against the ground truth\n");
         let _ = writeln!(
             s,
@@ -389,4 +386,56 @@ pub fn pair_sheet(
         )?);
     }
     sheet::tile_png(&cells, 3)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn markdown_has_both_tables_with_the_paper_beside_ours() {
+        let measured = Measured {
+            test: Some(TestMetrics {
+                fmd: Some(1.25),
+                ..Default::default()
+            }),
+            paired: Some(PairedMetrics::default()),
+            note: None,
+        };
+        let mut models = vec![Measured::default(); 6];
+        models[5] = measured.clone();
+        models[0].note = Some("not trained yet".into());
+        let r = Report {
+            command: "interfacerays eval".into(),
+            seed: 1,
+            test_clips: 2,
+            test_frames: 900,
+            pairs: 1,
+            paired_frames: 450,
+            truncated: true,
+            fmd: Default::default(),
+            fmd_windows: 10,
+            backend: "tract".into(),
+            models,
+            copy_source: measured,
+            truth_paired: None,
+            renders: vec![("eval/pair-00.png".into(), "desk_to_board".into())],
+        };
+        let md = r.markdown();
+        for needle in [
+            "## Table 1 — test set",
+            "**Comparison with environmental sensors**",
+            "**Ablation study**",
+            "| Voxel | – | – | – | 2.9860 | 0.0184 | 0.2902 | not trained yet |",
+            "| Ours | 1.2500 | 0.0000 | 0.0000 | 2.1097 | 0.0217 | 0.1659 |",
+            "| Ours | 1.2500 | 0.0000 | 0.0000 | 1.4195 | 0.0202 | 0.0761 |",
+            "| Ours-L | – | – | – | 1.5539 | 0.0216 | 0.0880 |",
+            "## Paired set",
+            "key-joint error (cm)",
+            "![desk_to_board](eval/pair-00.png)",
+            "Cut by `--max-clips`",
+        ] {
+            assert!(md.contains(needle), "missing {needle:?} in\n{md}");
+        }
+    }
 }
