@@ -5,8 +5,10 @@
 
 pub mod cli;
 pub mod eval;
+pub mod infer;
 pub mod motion;
 pub mod render;
+pub mod retarget;
 pub mod scene;
 pub mod sensing;
 pub mod skeleton;

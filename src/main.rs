@@ -24,6 +24,8 @@ enum Command {
     Synth(cli::synth::Args),
     /// Evaluate the Table-1 models on the regenerated test and paired sets: docs/EVAL.md.
     Eval(cli::eval::Args),
+    /// Retarget a clip (BVH or JSON) from its source scene onto a target scene.
+    Retarget(cli::retarget::Args),
     /// Make one synthesized clip: BVH (+ JSON, the furniture as GLB, a contact sheet).
     SynthClip(cli::synth_clip::Args),
 }
@@ -36,6 +38,7 @@ fn main() -> std::process::ExitCode {
         Command::Synth(a) => cli::synth::run(a),
         Command::SynthClip(a) => cli::synth_clip::run(a),
         Command::Eval(a) => cli::eval::run(a),
+        Command::Retarget(a) => cli::retarget::run(a),
     };
     match result {
         Ok(()) => std::process::ExitCode::SUCCESS,

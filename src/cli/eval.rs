@@ -4,7 +4,8 @@
 
 use crate::eval::metrics::{FmdConfig, FmdReference};
 use crate::eval::report::{self, MODELS, Measured, Report};
-use crate::eval::{self, CopySource, EvalClip, EvalPair, Retargeter};
+use crate::eval::{self, CopySource, EvalClip, EvalPair, ModelRetargeter, Retargeter};
+use crate::infer::{Backend, Generator, Models};
 use crate::sensing::keypose::KeyPose;
 use crate::synth::dataset::{regenerate_pairs, regenerate_test};
 use anyhow::Context;
@@ -52,16 +53,27 @@ pub struct Args {
     pub threads: Option<usize>,
 }
 
-/// A retargeter for the model directory `dir`, or why there is none.
-fn model_retargeter(dir: &Path, a: &Args) -> Result<Box<dyn Retargeter>, String> {
-    if !dir.join("keypose.onnx").is_file() {
+/// A retargeter for the model directory `dir` of `variant`, or why there is none.
+fn model_retargeter(
+    dir: &Path,
+    variant: &str,
+    backend: &Backend,
+) -> Result<Box<dyn Retargeter>, String> {
+    if !dir.join(crate::infer::KEY_POSE_FILE).is_file() {
         return Err(format!(
             "not trained yet: no {}",
-            dir.join("keypose.onnx").display()
+            dir.join(crate::infer::KEY_POSE_FILE).display()
         ));
     }
-    let _ = (&a.backend, &a.ort_dylib);
-    Err("model inference is not in this build yet (waits for the infer/retarget merge)".into())
+    let models = Models::load(dir, backend).map_err(|e| e.to_string())?;
+    let got = &models.info().variant;
+    if got != variant {
+        return Err(format!(
+            "{} holds variant {got}, not {variant}",
+            dir.display()
+        ));
+    }
+    Ok(Box::new(ModelRetargeter { models }))
 }
 
 fn bar(len: usize, prefix: String) -> ProgressBar {
@@ -91,12 +103,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
             .build_global()
             .context("--threads")?;
     }
-    if !["tract", "onnxruntime"].contains(&a.backend.as_str()) {
-        anyhow::bail!(
-            "--backend: expected tract or onnxruntime, got '{}'",
-            a.backend
-        );
-    }
+    let backend = Backend::parse(&a.backend, a.ort_dylib.clone(), 1)?;
     let t = std::time::Instant::now();
     let test: Vec<EvalClip> = regenerate_test(a.seed, a.test_minutes, a.max_clips)?
         .into_iter()
@@ -166,7 +173,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
             });
             continue;
         };
-        match model_retargeter(&dir, &a) {
+        match model_retargeter(&dir, row.variant, &backend) {
             Ok(r) => {
                 let (m, outs) = run_one(row.name, r.as_ref())?;
                 models.push(m);
@@ -235,7 +242,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         truncated: cut,
         fmd: FmdConfig::default(),
         fmd_windows: fmd.as_ref().map_or(0, |f| f.windows),
-        backend: a.backend.clone(),
+        backend: backend.name().to_string(),
         models,
         copy_source,
         truth_paired: Some(truth_paired),

@@ -5,6 +5,7 @@ pub mod eval;
 pub mod pose_args;
 pub mod rays;
 pub mod render;
+pub mod retarget;
 pub mod scene_args;
 pub mod synth;
 pub mod synth_clip;

@@ -122,6 +122,27 @@ impl Retargeter for CopySource {
     }
 }
 
+/// A Table-1 model: the exported decoders of one variant, run through `retarget::retarget_clip`
+/// (the same session the CLI and the server use; z = 0, automatic label rules) with the clip's
+/// own body height and frame rate.
+pub struct ModelRetargeter {
+    pub models: crate::infer::Models,
+}
+
+impl Retargeter for ModelRetargeter {
+    fn retarget(&self, job: &Job) -> anyhow::Result<Output> {
+        let c = job.source_clip;
+        let mut cfg = crate::retarget::SessionConfig::new(c.scene.clone(), job.target.clone());
+        cfg.height = c.skeleton.height;
+        cfg.fps = c.fps;
+        let steps = crate::retarget::retarget_clip(cfg, &c.poses, &self.models, |_, _| {})?;
+        Ok(Output {
+            global: steps.iter().map(|s| s.global).collect(),
+            expected: steps.iter().map(|s| s.remapped).collect(),
+        })
+    }
+}
+
 /// Table-1 metrics over the test set.
 #[derive(Clone, Debug, Default, Serialize)]
 pub struct TestMetrics {
