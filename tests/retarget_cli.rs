@@ -77,7 +77,10 @@ fn retargets_a_bvh_clip_onto_another_scene_on_the_input_rig() {
         "90",
         "--quiet",
     ]);
-    assert!(stdout.contains("FPS onto") && stdout.contains("variant ours"), "{stdout}");
+    assert!(
+        stdout.contains("FPS onto") && stdout.contains("variant ours"),
+        "{stdout}"
+    );
     assert_eq!(joint_names(&out), joint_names(&src_bvh));
     let src_frames = std::fs::read_to_string(&src_bvh).unwrap();
     let out_frames = std::fs::read_to_string(&out).unwrap();

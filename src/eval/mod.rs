@@ -123,8 +123,8 @@ impl Retargeter for CopySource {
 }
 
 /// A Table-1 model: the exported decoders of one variant, run through `retarget::retarget_clip`
-/// (the same session the CLI and the server use; z = 0, automatic label rules) with the clip's
-/// own body height and frame rate.
+/// (the same session the CLI and the server use; z = 0, automatic label rules, plus `X=null`
+/// for a label the target has no surface for) with the clip's own body height and frame rate.
 pub struct ModelRetargeter {
     pub models: crate::infer::Models,
 }
@@ -135,6 +135,12 @@ impl Retargeter for ModelRetargeter {
         let mut cfg = crate::retarget::SessionConfig::new(c.scene.clone(), job.target.clone());
         cfg.height = c.skeleton.height;
         cfg.fps = c.fps;
+        // What the target cannot host at all (a chair-missing pair: the source sits, the target
+        // has only a desk) is dropped, as the rules say (chair → standing/null):
+        // `retarget_clip` refuses such a clip unless told so explicitly.
+        for l in crate::retarget::missing_surfaces(&cfg, &c.poses) {
+            cfg.rules.push(l, None);
+        }
         let steps = crate::retarget::retarget_clip(cfg, &c.poses, &self.models, |_, _| {})?;
         Ok(Output {
             global: steps.iter().map(|s| s.global).collect(),

@@ -114,7 +114,8 @@ fn native_api(path: &Path) -> Result<ort::sys::OrtApi, String> {
     // has the C signature ONNX Runtime documents, and the returned table is copied out before the
     // library handle is leaked (never unloaded, so its function pointers stay valid).
     unsafe {
-        let lib = libloading::Library::new(path).map_err(|e| format!("cannot load {}: {e}", at()))?;
+        let lib =
+            libloading::Library::new(path).map_err(|e| format!("cannot load {}: {e}", at()))?;
         let get: libloading::Symbol<unsafe extern "C" fn() -> *const ort::sys::OrtApiBase> = lib
             .get(b"OrtGetApiBase")
             .map_err(|e| format!("{}: not ONNX Runtime ({e})", at()))?;
