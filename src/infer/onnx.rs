@@ -96,6 +96,9 @@ fn init_once(backend: &Backend) -> Result<(), String> {
                     path.display()
                 ));
             }
+            // With `alternative-backend` compiled in (for tract), ort never fills its API table
+            // from a loaded library itself: fetch it here and hand it over.
+            ort::set_api(native_api(&path)?);
             let env = ort::init_from(&path)
                 .map_err(|e| format!("cannot load ONNX Runtime from {}: {e}", path.display()))?
                 .with_name("interfacerays")
