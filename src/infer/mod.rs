@@ -212,7 +212,6 @@ impl Generator for Models {
         let iiw_rows: Vec<&[f32]> = out.iter().map(|g| g.iiw.as_slice()).collect();
         let mut kp = Vec::new();
         self.key_pose.run(rows, &iiw_rows, |c| &c.z_key, &mut kp)?;
-        drop(iiw_rows);
         for (g, chunk) in out.iter_mut().zip(kp.chunks_exact(KEY_POSE_LEN)) {
             g.key_pose.copy_from_slice(chunk);
         }

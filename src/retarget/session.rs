@@ -115,6 +115,7 @@ pub struct Session {
     voxel: Box<Voxel>,
     cylinder: Box<Cylinder>,
     condition: Condition,
+    generated: Vec<Generated>,
     scratch: Vec<(f32, Vec3)>,
     solver: Solver,
     // Per-frame results of `prepare`, read by `finish`.
@@ -177,6 +178,7 @@ impl Session {
             voxel: Box::default(),
             cylinder: Box::default(),
             condition,
+            generated: Vec::with_capacity(1),
             scratch: Vec::with_capacity(RAY_COUNT),
             solver: Solver::default(),
             pending: None,
@@ -319,11 +321,9 @@ impl Session {
             self.hand_frames[slot] = if on { self.hand_frames[slot] + 1 } else { 0 };
         }
         // One weight for both hands (the LM has one ω_h): engaged when every targeted hand is.
-        let targeted: Vec<u32> = (0..2)
-            .filter(|&s| p.hand_targets[s].is_some())
-            .map(|s| self.hand_frames[s])
-            .collect();
-        if !targeted.is_empty() && targeted.iter().all(|&f| f >= ENGAGE_FRAMES) {
+        let mut targeted = (0..2).filter(|&s| p.hand_targets[s].is_some()).peekable();
+        let any = targeted.peek().is_some();
+        if any && targeted.all(|s| self.hand_frames[s] >= ENGAGE_FRAMES) {
             weights.hands *= ENGAGED_HAND_FACTOR;
         }
         let mut pose = self.prev_pose.unwrap_or(p.source_pose);
@@ -366,13 +366,20 @@ impl Session {
     pub fn step(&mut self, frame: &Pose, g: &dyn Generator) -> Result<StepOutput, RetargetError> {
         self.prepare(frame)?;
         let t = Instant::now();
-        let mut out = Vec::with_capacity(1);
-        g.generate(&[&self.condition], &mut out)?;
+        // The output buffer is reused frame to frame (taken out so `finish` can borrow self).
+        let mut out = std::mem::take(&mut self.generated);
+        let run = g.generate(&[&self.condition], &mut out);
         let inference = t.elapsed();
-        let first = out.first().ok_or_else(|| {
-            RetargetError::Model("the generator returned no row for the frame".into())
-        })?;
-        let mut res = self.finish(first)?;
+        let res = run
+            .map_err(RetargetError::from)
+            .and_then(|()| match out.first() {
+                Some(first) => self.finish(first),
+                None => Err(RetargetError::Model(
+                    "the generator returned no row for the frame".into(),
+                )),
+            });
+        self.generated = out;
+        let mut res = res?;
         res.timings.inference = inference;
         Ok(res)
     }

@@ -123,9 +123,8 @@ def loss_plot(curves: dict[str, list[tuple[int, float]]], path: Path, w: int = 6
         lo, hi = vals.min(), vals.max() + 1e-9
         sx = lambda s: x0 + pad + (s - steps.min()) / max(1.0, steps.max() - steps.min()) * (w - 2 * pad)  # noqa: E731
         sy = lambda v: h - pad - (v - lo) / (hi - lo) * (h - 2 * pad)  # noqa: E731
-        for a, b in ((x0 + pad, x0 + w - pad),):
-            _line(img, a, h - pad, b, h - pad, (160, 160, 160))
-            _line(img, a, pad, a, h - pad, (160, 160, 160))
+        _line(img, x0 + pad, h - pad, x0 + w - pad, h - pad, (160, 160, 160))
+        _line(img, x0 + pad, pad, x0 + pad, h - pad, (160, 160, 160))
         # decades as light grid lines
         for d in range(int(np.floor(lo)), int(np.ceil(hi)) + 1):
             if lo <= d <= hi:
