@@ -103,11 +103,17 @@ paths:
           minimum: 0
       - name: height
         in: query
-        description: Character height in metres (JSON clips carry their own; default 1.8).
+        description: Character height in metres (default from the JSON clip, or measured from the BVH bind pose).
         required: false
         schema:
           type: number
           format: float
+      - name: foot_lock
+        in: query
+        description: Pin planted toes (no foot sliding); default true. `false` for deliberate slides.
+        required: false
+        schema:
+          type: boolean
       - name: bvh_unit
         in: query
         description: 'BVH length unit: `cm` (default), `m`, or `fit` (scale to `height`).'

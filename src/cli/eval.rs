@@ -51,6 +51,9 @@ pub struct Args {
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
+    /// Run the models without foot locking (to measure what it does).
+    #[arg(long)]
+    pub no_foot_lock: bool,
 }
 
 /// A retargeter for the model directory `dir` of `variant`, or why there is none.
@@ -58,6 +61,7 @@ fn model_retargeter(
     dir: &Path,
     variant: &str,
     backend: &Backend,
+    foot_lock: bool,
 ) -> Result<Box<dyn Retargeter>, String> {
     if !dir.join(crate::infer::KEY_POSE_FILE).is_file() {
         return Err(format!(
@@ -73,7 +77,7 @@ fn model_retargeter(
             dir.display()
         ));
     }
-    Ok(Box::new(ModelRetargeter { models }))
+    Ok(Box::new(ModelRetargeter { models, foot_lock }))
 }
 
 fn bar(len: usize, prefix: String) -> ProgressBar {
@@ -173,7 +177,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
             });
             continue;
         };
-        match model_retargeter(&dir, row.variant, &backend) {
+        match model_retargeter(&dir, row.variant, &backend, !a.no_foot_lock) {
             Ok(r) => {
                 let (m, outs) = run_one(row.name, r.as_ref())?;
                 models.push(m);

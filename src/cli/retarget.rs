@@ -69,6 +69,10 @@ pub struct Args {
     /// Sample z from this seed instead of z = 0.
     #[arg(long)]
     pub seed: Option<u64>,
+    /// Let planted feet follow the key pose instead of pinning them (foot locking is on by
+    /// default: no foot sliding).
+    #[arg(long)]
+    pub no_foot_lock: bool,
     /// No progress bar.
     #[arg(long)]
     pub quiet: bool,
@@ -157,6 +161,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     cfg.height = height;
     cfg.fps = fps;
     cfg.seed = a.seed;
+    cfg.foot_lock = !a.no_foot_lock;
     cfg.rules = LabelRules::parse(&a.map.join(","))?;
     let bar = (!a.quiet).then(|| {
         indicatif::ProgressBar::new(poses.len() as u64).with_style(

@@ -127,6 +127,8 @@ impl Retargeter for CopySource {
 /// for a label the target has no surface for) with the clip's own body height and frame rate.
 pub struct ModelRetargeter {
     pub models: crate::infer::Models,
+    /// `SessionConfig::foot_lock` (on in the CLI and the server).
+    pub foot_lock: bool,
 }
 
 impl Retargeter for ModelRetargeter {
@@ -135,6 +137,7 @@ impl Retargeter for ModelRetargeter {
         let mut cfg = crate::retarget::SessionConfig::new(c.scene.clone(), job.target.clone());
         cfg.height = c.skeleton.height;
         cfg.fps = c.fps;
+        cfg.foot_lock = self.foot_lock;
         // What the target cannot host at all (a chair-missing pair: the source sits, the target
         // has only a desk) is dropped, as the rules say (chair → standing/null):
         // `retarget_clip` refuses such a clip unless told so explicitly.

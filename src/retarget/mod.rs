@@ -2,9 +2,12 @@
 //! whole-body solve per frame; `retarget_clip` runs a whole clip through one session. The one
 //! place that composes the pure core; used by the CLI, the tests and the server alike.
 
+mod foot_lock;
 mod labels;
+mod seat;
 mod session;
 
+pub use foot_lock::FootLock;
 pub use labels::LabelRules;
 pub use session::{
     ENGAGE_FRAMES, ENGAGED_HAND_FACTOR, REGULARIZER, Session, SessionConfig, StageTimings,

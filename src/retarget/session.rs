@@ -6,6 +6,8 @@
 //! [`Session::finish`] takes the generators' output and solves the whole-body pose.
 //! [`Session::step`] does both with a batch of one.
 
+use super::foot_lock::FootLock;
+use super::seat::settle_on_seat;
 use super::{LabelRules, RetargetError};
 use crate::infer::{Condition, Generated, Generator, ModelInfo};
 use crate::scene::{LABEL_COUNT, Label, Scene};
@@ -16,7 +18,8 @@ use crate::sensing::rays::{InterFaceRays, RAY_COUNT};
 use crate::sensing::root::{Root, RootVelocity, VELOCITY_HISTORY};
 use crate::sensing::voxel::Voxel;
 use crate::skeleton::{
-    DEFAULT_HEIGHT, Effector, GlobalPose, JOINT_COUNT, Joint, JointFrame, Pose, Skeleton,
+    DEFAULT_HEIGHT, Effector, GlobalPose, JOINT_COUNT, Joint, JointFrame, KEY_JOINTS, Pose,
+    Skeleton,
 };
 use crate::solve::hands::hand_target;
 use crate::solve::{LmSettings, SolveReport, Solver, Targets, Weights};
@@ -32,6 +35,10 @@ use std::time::{Duration, Instant};
 pub const ENGAGE_FRAMES: u32 = 15;
 /// ω_h once engaged, as a multiple of the engaging ω_h (0.5 → 2.0, above ω_i = 1).
 pub const ENGAGED_HAND_FACTOR: f32 = 4.0;
+
+/// How fast the trunk follows the base target (share of the remaining gap closed per frame):
+/// a contact that starts or ends moves the pelvis over a few frames, not in one jump.
+pub const BASE_FOLLOW: f32 = 0.5;
 
 /// ω_r of the session solve. The paper's 0.1 multiplies a norm; on our squared residuals it held
 /// the body back: fed the TRUE key poses of a walking clip, feet lagged by 8–9 cm (test
@@ -51,6 +58,8 @@ pub struct SessionConfig {
     pub lm: LmSettings,
     /// `None`: z = 0 (deterministic). `Some(seed)`: z ~ N(0, I) from this seed.
     pub seed: Option<u64>,
+    /// Pin planted toes after the solve ([`FootLock`]); on by default.
+    pub foot_lock: bool,
 }
 
 impl SessionConfig {
@@ -67,6 +76,7 @@ impl SessionConfig {
             },
             lm: LmSettings::default(),
             seed: None,
+            foot_lock: true,
         }
     }
 }
@@ -127,6 +137,9 @@ pub struct Session {
     velocities: [RootVelocity; VELOCITY_HISTORY],
     prev_pose: Option<Pose>,
     hand_frames: [u32; 2],
+    /// Current shift of the trunk key joints toward the base target (world).
+    base_shift: Vec3,
+    feet: FootLock,
 }
 
 #[derive(Clone, Copy)]
@@ -136,6 +149,7 @@ struct Pending {
     source_contacts: ContactLabels,
     remapped: ContactLabels,
     hand_targets: [Option<Vec3>; 2],
+    base_target: Option<Vec3>,
     sensing: Duration,
 }
 
@@ -188,6 +202,8 @@ impl Session {
             velocities: [RootVelocity::default(); VELOCITY_HISTORY],
             prev_pose: None,
             hand_frames: [0; 2],
+            base_shift: Vec3::ZERO,
+            feet: FootLock::default(),
             cfg,
         })
     }
@@ -249,6 +265,23 @@ impl Session {
             }
         }
 
+        // Base: the pelvis keeps its offset from the seat the same way (Eq. 12 on the hips).
+        let base_target = match (
+            source_contacts.touches(Effector::Base),
+            remapped.touches(Effector::Base),
+        ) {
+            (Some(from), Some(to)) if from != Label::Ground && to != Label::Ground => hand_target(
+                g.position(Joint::Hips),
+                &self.source_rays,
+                &self.target_rays,
+                &root,
+                from,
+                to,
+                &mut self.scratch,
+            ),
+            _ => None,
+        };
+
         // Condition: geometry of the TARGET scene at the source root, state, history.
         let c = &mut self.condition;
         if self.needs_rays {
@@ -294,6 +327,7 @@ impl Session {
             source_contacts,
             remapped,
             hand_targets,
+            base_target,
             sensing: t0.elapsed(),
         });
         Ok(&self.condition)
@@ -315,6 +349,18 @@ impl Session {
             up: p.root.dir_to_world(f.up).normalize_or_zero(),
             forward: p.root.dir_to_world(f.forward).normalize_or_zero(),
         });
+        // The trunk and arms follow the base target; the legs keep the key pose's feet.
+        let desired = p.base_target.map_or(Vec3::ZERO, |t| t - world[0].position);
+        self.base_shift = self.base_shift.lerp(desired, BASE_FOLLOW);
+        let mut world = world;
+        for (f, j) in world.iter_mut().zip(KEY_JOINTS) {
+            if !matches!(
+                j,
+                Joint::LeftFoot | Joint::LeftToeBase | Joint::RightFoot | Joint::RightToeBase
+            ) {
+                f.position += self.base_shift;
+            }
+        }
         let mut weights = self.cfg.weights;
         for (slot, (eff, _)) in HANDS.iter().enumerate() {
             let on = p.hand_targets[slot].is_some() && p.remapped.body[eff.index()];
@@ -338,7 +384,22 @@ impl Session {
             &weights,
             &self.cfg.lm,
         );
-        let global = self.skeleton.forward(&pose);
+        let mut global = self.skeleton.forward(&pose);
+        if let Some(seat) = p.remapped.touches(Effector::Base)
+            && !matches!(seat, Label::Ground | Label::Null)
+        {
+            settle_on_seat(
+                &self.cfg.target,
+                &self.skeleton,
+                seat,
+                &mut pose,
+                &mut global,
+            );
+        }
+        if self.cfg.foot_lock {
+            self.feet
+                .apply(&self.skeleton, &mut pose, &mut global, self.cfg.fps);
+        }
         let index = self.frames;
         self.frames += 1;
         self.prev_root = Some(p.root);

@@ -163,20 +163,34 @@ fn true_key_poses_reproduce_the_source_body() {
     };
     let mut cfg = SessionConfig::new(scene.clone(), scene);
     cfg.height = s.clip.skeleton.height;
-    let out = retarget_clip(cfg, &frames, &oracle, |_, _| {}).unwrap();
-    let (mut worst, mut sum) = (0.0f32, 0.0);
-    for (o, p) in out.iter().zip(&frames) {
-        let want = skel.forward(p);
-        for j in crate::skeleton::KEY_JOINTS {
-            let d = o.global.position(j).distance(want.position(j));
-            sum += d;
-            worst = worst.max(d);
+    let error = |cfg: SessionConfig| {
+        *oracle.next.lock().unwrap() = 0;
+        let out = retarget_clip(cfg, &frames, &oracle, |_, _| {}).unwrap();
+        let (mut worst, mut sum) = (0.0f32, 0.0);
+        for (o, p) in out.iter().zip(&frames) {
+            let want = skel.forward(p);
+            for j in crate::skeleton::KEY_JOINTS {
+                let d = o.global.position(j).distance(want.position(j));
+                sum += d;
+                worst = worst.max(d);
+            }
         }
-    }
-    let mean = sum / (out.len() * 15) as f32;
-    // Measured: worst 1.6 cm (a swinging foot), mean 0.7 mm with ω_r = 0.01.
+        (worst, sum / (out.len() * 15) as f32)
+    };
+    // The solve alone. Measured: worst 1.6 cm (a swinging foot), mean 0.7 mm with ω_r = 0.01.
+    let (worst, mean) = error(SessionConfig {
+        foot_lock: false,
+        ..cfg.clone()
+    });
     assert!(
         worst < 0.03 && mean < 0.003,
         "key-joint error worst {worst} m, mean {mean} m"
+    );
+    // With foot locking the feet may lag a clean key pose by a pin and a catch-up step.
+    // Measured: worst 6.0 cm (a toe in its lifted step), mean 1.3 mm.
+    let (worst, mean) = error(cfg);
+    assert!(
+        worst < 0.08 && mean < 0.003,
+        "with foot lock: key-joint error worst {worst} m, mean {mean} m"
     );
 }

@@ -310,8 +310,10 @@ pub struct RetargetParams {
     label_rules: Option<String>,
     /// Seed for sampled latents; absent: deterministic (z = 0).
     seed: Option<u64>,
-    /// Character height in metres (JSON clips carry their own; default 1.8).
+    /// Character height in metres (default from the JSON clip, or measured from the BVH bind pose).
     height: Option<f32>,
+    /// Pin planted toes (no foot sliding); default true. `false` for deliberate slides.
+    foot_lock: Option<bool>,
     /// BVH length unit: `cm` (default), `m`, or `fit` (scale to `height`).
     bvh_unit: Option<String>,
     /// BVH up axis: `y` (default) or `z`.
@@ -337,7 +339,7 @@ fn bvh_clip(text: &str, p: &RetargetParams) -> Result<ClipIn, ApiError> {
             ));
         }
     };
-    let height = p.height.unwrap_or(DEFAULT_HEIGHT);
+    let fit_height = p.height.unwrap_or(DEFAULT_HEIGHT);
     let import = match p.bvh_unit.as_deref() {
         None | Some("cm") => BvhImport {
             z_up,
@@ -347,7 +349,7 @@ fn bvh_clip(text: &str, p: &RetargetParams) -> Result<ClipIn, ApiError> {
             z_up,
             ..BvhImport::METRES
         },
-        Some("fit") => BvhImport::fit_height(&file, height, z_up),
+        Some("fit") => BvhImport::fit_height(&file, fit_height, z_up),
         Some(o) => {
             return Err(ApiError::invalid(
                 "bvh_unit",
@@ -359,6 +361,13 @@ fn bvh_clip(text: &str, p: &RetargetParams) -> Result<ClipIn, ApiError> {
     let map = clip
         .joint_map(&Default::default())
         .map_err(|e| ApiError::invalid("body", e.to_string()))?;
+    // As the `retarget` CLI: the height measured from the bind pose unless given.
+    let measured = file.bind_height(z_up) * import.scale;
+    let height = p.height.unwrap_or(if (1.0..=2.5).contains(&measured) {
+        measured
+    } else {
+        DEFAULT_HEIGHT
+    });
     Ok(ClipIn {
         poses: clip.to_canonical_poses(&map),
         fps: file.fps(),
@@ -457,6 +466,7 @@ async fn retarget(
             weights: None,
             seed: p.seed,
             height: clip.height,
+            disable_foot_lock: !p.foot_lock.unwrap_or(true),
         };
         let cfg = super::wire::session_config(source, target, clip.fps, Some(&options), "")
             .map_err(|mut e| {

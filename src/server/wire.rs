@@ -259,6 +259,7 @@ pub fn session_config(
         weights: weights(o.weights.as_ref(), &format!("{field}.options.weights"))?,
         lm: LmSettings::default(),
         seed: o.seed,
+        foot_lock: !o.disable_foot_lock,
     })
 }
 

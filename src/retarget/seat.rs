@@ -1,0 +1,134 @@
+//! Seat contact: when the source sits (base effector on furniture) and the solved pelvis
+//! hovers above the target's seat, lower the trunk straight down onto it, keeping the feet.
+//!
+//! Why: the base follows the key pose and the Eq. 12 base target to within 3–5 cm, but a seated
+//! thigh joint sits only a centimetre or two inside its 10 cm sphere, so that error alone broke
+//! the seat contact (BI) in most broken frames. Users judge "seat reached" first.
+
+use crate::eval::metrics::BI_SPHERE_RADIUS;
+use crate::scene::{Label, Scene};
+use crate::skeleton::{GlobalPose, Joint, Pose, Skeleton};
+use crate::solve::feet::{Leg, shift_foot};
+use glam::Vec3;
+
+/// The base joints whose spheres make the seat contact.
+const BASE: [Joint; 3] = [Joint::Hips, Joint::LeftUpLeg, Joint::RightUpLeg];
+/// How deep into its sphere the nearest seat surface ends up (metres): inside, not at the rim.
+pub const SEAT_DEPTH: f32 = 0.02;
+/// The most the trunk is lowered in one frame (metres): a larger gap means the pelvis is not
+/// over this seat (standing in front of it), which is the key pose's business.
+pub const MAX_SETTLE: f32 = 0.12;
+
+/// Lower `pose` so a base sphere rests on the furniture below it with `label`; the feet keep
+/// their place. Returns how far the trunk went down (0 when it already touches or no seat of
+/// that label is below within [`MAX_SETTLE`]).
+pub fn settle_on_seat(
+    scene: &Scene,
+    skeleton: &Skeleton,
+    label: Label,
+    pose: &mut Pose,
+    global: &mut GlobalPose,
+) -> f32 {
+    // The paper's fixed 10 cm colliders, as BI measures.
+    let radius = BI_SPHERE_RADIUS;
+    let mut gap = f32::INFINITY;
+    for j in BASE {
+        let c = global.position(j);
+        if scene.sphere_contact(c, radius).is_some() {
+            return 0.0;
+        }
+        if let Some(hit) = scene.cast_ray(c, Vec3::NEG_Y)
+            && hit.label == label
+        {
+            gap = gap.min(hit.t - (radius - SEAT_DEPTH));
+        }
+    }
+    if !(gap > 0.0 && gap <= MAX_SETTLE) {
+        return 0.0;
+    }
+    let down = Vec3::new(0.0, -gap, 0.0);
+    pose.hips += down;
+    for p in global.positions.iter_mut() {
+        *p += down;
+    }
+    for leg in Leg::BOTH {
+        shift_foot(skeleton, pose, global, leg, -down);
+    }
+    gap
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::scene::{Mesh, SceneLimits};
+    use glam::{Quat, vec3};
+
+    /// A 45 cm seat block and a pose sitting `above` metres over it: hips, thighs forward.
+    fn seated(above: f32) -> (Scene, Skeleton, Pose) {
+        let seat = Mesh::cuboid(
+            "seat",
+            Label::Chair,
+            vec3(-0.3, 0.0, -0.3),
+            vec3(0.3, 0.45, 0.3),
+        );
+        let scene = Scene::build("t", vec![seat], &SceneLimits::default()).unwrap();
+        let s = Skeleton::default();
+        let mut p = s.rest_pose();
+        for leg in Leg::BOTH {
+            let [hip, knee, _, _] = leg.chain().map(Joint::index);
+            p.rotations[hip] = Quat::from_rotation_x(-1.45);
+            p.rotations[knee] = Quat::from_rotation_x(1.45);
+        }
+        // Thigh joints (the lowest base joints) `above` + sphere radius over the seat top.
+        let g = s.forward(&p);
+        let lowest = BASE
+            .iter()
+            .map(|&j| g.position(j).y)
+            .fold(f32::INFINITY, f32::min);
+        p.hips.y += 0.45 + BI_SPHERE_RADIUS + above - lowest;
+        p.hips.z -= 0.1;
+        (scene, s, p)
+    }
+
+    #[test]
+    fn hovering_pelvis_settles_into_contact_and_feet_stay() {
+        let (scene, s, mut pose) = seated(0.05);
+        let mut g = s.forward(&pose);
+        let feet = [Joint::LeftToeBase, Joint::RightFoot].map(|j| g.position(j));
+        assert!(BASE.iter().all(|&j| {
+            scene
+                .sphere_contact(g.position(j), BI_SPHERE_RADIUS)
+                .is_none()
+        }));
+        let down = settle_on_seat(&scene, &s, Label::Chair, &mut pose, &mut g);
+        assert!((down - (0.05 + SEAT_DEPTH)).abs() < 2e-3, "lowered {down}");
+        let after = s.forward(&pose);
+        assert!(BASE.iter().any(|&j| {
+            scene
+                .sphere_contact(after.position(j), BI_SPHERE_RADIUS)
+                .is_some()
+        }));
+        for (j, want) in [Joint::LeftToeBase, Joint::RightFoot].iter().zip(feet) {
+            assert!(after.position(*j).distance(want) < 2e-3, "{j:?} moved");
+            assert!(
+                g.position(*j).distance(after.position(*j)) < 1e-4,
+                "{j:?} global stale"
+            );
+        }
+    }
+
+    #[test]
+    fn touching_far_or_other_label_is_left_alone() {
+        let (scene, s, pose) = seated(-0.01);
+        for (label, p) in [
+            (Label::Chair, pose),
+            (Label::Desk, seated(0.05).2),
+            (Label::Chair, seated(0.3).2),
+        ] {
+            let mut q = p;
+            let mut g = s.forward(&q);
+            assert_eq!(settle_on_seat(&scene, &s, label, &mut q, &mut g), 0.0);
+            assert_eq!(q, p);
+        }
+    }
+}
