@@ -3,7 +3,8 @@
 //! Synchronous and I/O-free; buffers are allocated once. A frame runs in two stages so a server
 //! can batch inference across sessions: [`Session::prepare`] senses (rays on both scenes,
 //! contacts, label remapping, hand targets) and fills the network [`Condition`];
-//! [`Session::finish`] takes the generators' output and solves the whole-body pose.
+//! [`Session::finish`] takes the generators' output, solves the whole-body pose, seats the
+//! pelvis ([`super::seat`]) and pins planted feet ([`FootLock`]).
 //! [`Session::step`] does both with a batch of one.
 
 use super::foot_lock::FootLock;
