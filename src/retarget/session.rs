@@ -345,7 +345,7 @@ impl Session {
         }
         let t0 = Instant::now();
         let key = KeyPose::from_array(&out.key_pose);
-        let world: [JointFrame; 15] = key.joints.map(|f| JointFrame {
+        let mut world: [JointFrame; 15] = key.joints.map(|f| JointFrame {
             position: p.root.to_world(f.position),
             up: p.root.dir_to_world(f.up).normalize_or_zero(),
             forward: p.root.dir_to_world(f.forward).normalize_or_zero(),
@@ -353,7 +353,6 @@ impl Session {
         // The trunk and arms follow the base target; the legs keep the key pose's feet.
         let desired = p.base_target.map_or(Vec3::ZERO, |t| t - world[0].position);
         self.base_shift = self.base_shift.lerp(desired, BASE_FOLLOW);
-        let mut world = world;
         for (f, j) in world.iter_mut().zip(KEY_JOINTS) {
             if !matches!(
                 j,
