@@ -240,48 +240,37 @@ impl Session {
         self.source_rays.cast(src, &root);
         self.target_rays.cast(tar, &root);
 
-        // Hands: Eq. 12 targets; a hand with no matching surface near it in the target is free.
+        // Eq. 12 targets for the hands, and for the hips on a seat (the pelvis keeps its offset
+        // from the surface the same way); contacts with the floor keep to the key pose.
+        let (src_rays, tar_rays, scratch) =
+            (&self.source_rays, &self.target_rays, &mut self.scratch);
+        let mut surface_target = |eff: Effector, joint: Joint, remapped: &ContactLabels| {
+            let (from, to) = (source_contacts.touches(eff)?, remapped.touches(eff)?);
+            if to == Label::Ground {
+                return None;
+            }
+            hand_target(
+                g.position(joint),
+                src_rays,
+                tar_rays,
+                &root,
+                from,
+                to,
+                scratch,
+            )
+        };
         let mut hand_targets = [None; 2];
-        for (slot, (eff, joint)) in HANDS.iter().enumerate() {
-            let (Some(from), Some(to)) = (source_contacts.touches(*eff), remapped.touches(*eff))
-            else {
-                continue;
-            };
-            hand_targets[slot] = if to == Label::Ground {
-                None // hands on the floor keep to the key pose
-            } else {
-                hand_target(
-                    g.position(*joint),
-                    &self.source_rays,
-                    &self.target_rays,
-                    &root,
-                    from,
-                    to,
-                    &mut self.scratch,
-                )
-            };
-            if hand_targets[slot].is_none() && to != Label::Ground {
+        for (slot, &(eff, joint)) in HANDS.iter().enumerate() {
+            hand_targets[slot] = surface_target(eff, joint, &remapped);
+            // A hand with no matching surface near it in the target is free.
+            if hand_targets[slot].is_none()
+                && remapped.touches(eff).is_some_and(|to| to != Label::Ground)
+            {
                 remapped.body[eff.index()] = false;
                 remapped.furniture[eff.index()] = Label::Null;
             }
         }
-
-        // Base: the pelvis keeps its offset from the seat the same way (Eq. 12 on the hips).
-        let base_target = match (
-            source_contacts.touches(Effector::Base),
-            remapped.touches(Effector::Base),
-        ) {
-            (Some(from), Some(to)) if from != Label::Ground && to != Label::Ground => hand_target(
-                g.position(Joint::Hips),
-                &self.source_rays,
-                &self.target_rays,
-                &root,
-                from,
-                to,
-                &mut self.scratch,
-            ),
-            _ => None,
-        };
+        let base_target = surface_target(Effector::Base, Joint::Hips, &remapped);
 
         // Condition: geometry of the TARGET scene at the source root, state, history.
         let c = &mut self.condition;
