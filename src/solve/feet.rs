@@ -92,20 +92,31 @@ fn dir(v: Vec3) -> Vec3 {
     v.normalize_or(Vec3::NEG_Y)
 }
 
-/// Knee and ankle of a two-bone chain from `root` reaching for `target` (lengths `l1`, `l2`),
-/// bending toward `pole`; an unreachable target is pulled onto the reachable shell.
-fn two_bone(root: Vec3, target: Vec3, l1: f32, l2: f32, pole: Vec3) -> (Vec3, Vec3) {
+/// Where the middle joint (knee, elbow) of a two-bone chain goes, and where the chain ends.
+///
+/// `root` is the hip/shoulder, `target` the ankle/wrist, `l1`, `l2` the bone lengths and `pole`
+/// the direction the middle joint should bend toward. Unreachable targets are pulled onto the
+/// reachable shell. Shared with the synthesizer (`synth::motion::ik`).
+pub fn two_bone(root: Vec3, target: Vec3, l1: f32, l2: f32, pole: Vec3) -> (Vec3, Vec3) {
     let to = target - root;
-    let u = dir(to);
-    let d = to
-        .length()
-        .clamp((l1 - l2).abs() + 1e-4, (l1 + l2) * 0.9999);
+    let dist = to.length();
+    let u = if dist > 1e-6 { to / dist } else { Vec3::NEG_Y };
+    // Keep a little bend so the knee/elbow direction stays defined.
+    let max = (l1 + l2) * 0.9995;
+    let min = (l1 - l2).abs() + 1e-4;
+    let d = dist.clamp(min, max);
+    let end = root + u * d;
     let cos_a = ((l1 * l1 + d * d - l2 * l2) / (2.0 * l1 * d)).clamp(-1.0, 1.0);
     let sin_a = (1.0 - cos_a * cos_a).max(0.0).sqrt();
-    let v = (pole - u * pole.dot(u))
-        .try_normalize()
-        .unwrap_or_else(|| u.any_orthonormal_vector());
-    (root + u * (l1 * cos_a) + v * (l1 * sin_a), root + u * d)
+    let v = bend_direction(u, pole);
+    (root + u * (l1 * cos_a) + v * (l1 * sin_a), end)
+}
+
+/// `pole` made orthogonal to the unit vector `u` (a fallback keeps it defined when parallel).
+pub fn bend_direction(u: Vec3, pole: Vec3) -> Vec3 {
+    let v = pole - u * pole.dot(u);
+    v.try_normalize()
+        .unwrap_or_else(|| u.any_orthonormal_vector())
 }
 
 #[cfg(test)]
