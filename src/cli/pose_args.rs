@@ -4,6 +4,7 @@
 use crate::render::pose_file;
 use crate::sensing::root::Root;
 use crate::skeleton::{GlobalPose, Joint, Pose, Skeleton};
+use crate::solve::feet::two_bone;
 use anyhow::{Context, bail};
 use glam::{Quat, Vec3, vec3};
 
@@ -102,22 +103,11 @@ fn seated_at_desk(s: &Skeleton) -> Pose {
             s.offsets[fore.index()].length(),
             s.offsets[hand.index()].length(),
         );
-        let elbow = two_bone_elbow(shoulder, target, a, b, vec3(side, -1.0, 0.0));
+        let (elbow, _) = two_bone(shoulder, target, a, b, vec3(side, -1.0, 0.0));
         aim(s, &mut p, arm, fore, elbow);
         aim(s, &mut p, fore, hand, target);
     }
     p
-}
-
-/// Elbow position of a two-bone chain (lengths a, b) from `root` reaching for `target`, bent
-/// toward `pole`.
-fn two_bone_elbow(root: Vec3, target: Vec3, a: f32, b: f32, pole: Vec3) -> Vec3 {
-    let d = target - root;
-    let dist = d.length().clamp(1e-4, (a + b) * 0.999);
-    let dir = d.normalize_or(Vec3::Z);
-    let cos = ((a * a + dist * dist - b * b) / (2.0 * a * dist)).clamp(-1.0, 1.0);
-    let bend = (pole - dir * pole.dot(dir)).normalize_or(Vec3::NEG_Y);
-    root + dir * a * cos + bend * a * (1.0 - cos * cos).sqrt()
 }
 
 /// Turn `joint` so that its `child` lies toward `toward` (world), by the smallest rotation.

@@ -7,12 +7,9 @@ use super::scene_args::SceneArgs;
 use crate::infer::{Backend, Generator, Models};
 use crate::motion::bvh::{self, BvhImport};
 use crate::motion::clip::MotionClip;
-use crate::render::{self, Frame, RenderOptions};
+use crate::render;
 use crate::retarget::{LabelRules, SessionConfig, StepOutput, retarget_clip};
 use crate::scene::Scene;
-use crate::sensing::contact::ContactLabels;
-use crate::sensing::iiw::Iiw;
-use crate::sensing::rays::InterFaceRays;
 use crate::skeleton::{GlobalPose, Pose, Skeleton};
 use anyhow::{Context, bail};
 use std::collections::HashMap;
@@ -250,30 +247,10 @@ fn render_frames(
     every: usize,
 ) -> anyhow::Result<Vec<(usize, Vec<u8>)>> {
     let h = skeleton.height;
-    let opts = RenderOptions {
-        extent: render::Extent::Fixed { side: 3.2 },
-        ..RenderOptions::square(360)
-    };
     let mut pngs = Vec::new();
     for i in (0..out.len()).step_by(every.max(1)) {
         let cell = |scene: &Scene, g: &GlobalPose, title: String| {
-            let root = crate::sensing::root::Root::from_pose(g);
-            let rays = InterFaceRays::sense(scene, &root);
-            let contacts = ContactLabels::sense(scene, g, h);
-            let iiw = Iiw::sense(&rays, g, &root, &contacts, h);
-            render::pixmap(
-                &Frame {
-                    pose: Some(g),
-                    height: h,
-                    root: Some(root),
-                    rays: Some(&rays),
-                    iiw: Some(&iiw),
-                    contacts: Some(&contacts),
-                    title: Some(title),
-                    ..Frame::new(scene)
-                },
-                &opts,
-            )
+            render::pose_cell(scene, g, h, title, 360)
         };
         let src = cell(source, &skeleton.forward(&poses[i]), format!("source f{i}"))?;
         let tar = cell(target, &out[i].global, format!("retargeted f{i}"))?;

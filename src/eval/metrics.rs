@@ -31,13 +31,8 @@ use crate::sensing::keypose::{KEY_POSE_LEN, KeyPose};
 use crate::skeleton::{EFFECTOR_COUNT, Effector, GlobalPose, Joint, KEY_JOINTS};
 use nalgebra::{DMatrix, DVector, SymmetricEigen};
 
-/// FS: a grounded toe moving horizontally faster than this (m/s) slides.
-pub use crate::synth::check::SLIDE_SPEED;
-/// FS: a toe-base joint lower than this (metres, for a 1.8 m body) is on the ground.
-pub use crate::synth::check::TOE_GROUND_HEIGHT;
-
-/// BI: radius of the sphere around each key joint, metres (paper: 10 cm colliders).
-pub const BI_SPHERE_RADIUS: f32 = 0.10;
+/// FS and BI thresholds, shared with the synthesizer's check and the retargeting core.
+pub use crate::sensing::contact::{COLLIDER_RADIUS, SLIDE_SPEED, TOE_GROUND_HEIGHT};
 /// BI: the effectors whose source contacts must be kept (paper: two hands and the pelvis).
 pub const BI_EFFECTORS: [Effector; 3] = [Effector::Base, Effector::RightHand, Effector::LeftHand];
 
@@ -93,7 +88,7 @@ pub fn effector_touches(scene: &Scene, pose: &GlobalPose, e: Effector) -> bool {
         .filter(|j| KEY_JOINTS.contains(j))
         .any(|&j| {
             scene
-                .sphere_contact(pose.position(j), BI_SPHERE_RADIUS)
+                .sphere_contact(pose.position(j), COLLIDER_RADIUS)
                 .is_some()
         })
 }

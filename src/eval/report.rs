@@ -3,13 +3,7 @@
 //! representative paired frames (source | model | ground truth).
 
 use super::{EvalPair, Output, PairedMetrics, TestMetrics};
-use crate::render::{self, Frame, RenderError, RenderOptions, sheet};
-use crate::scene::Scene;
-use crate::sensing::contact::ContactLabels;
-use crate::sensing::iiw::Iiw;
-use crate::sensing::rays::InterFaceRays;
-use crate::sensing::root::Root;
-use crate::skeleton::GlobalPose;
+use crate::render::{self, RenderError, sheet};
 use std::fmt::Write;
 
 /// Which block of the paper's Table 1 a row belongs to.
@@ -286,35 +280,6 @@ impl Report {
     }
 }
 
-/// One frame as a picture: the pose in `scene` with its rays and IIW.
-pub fn frame_cell(
-    scene: &Scene,
-    g: &GlobalPose,
-    height: f32,
-    title: String,
-    size: u32,
-) -> Result<tiny_skia::Pixmap, RenderError> {
-    let opts = RenderOptions {
-        extent: render::Extent::Fixed { side: 3.2 },
-        ..RenderOptions::square(size)
-    };
-    let root = Root::from_pose(g);
-    let rays = InterFaceRays::sense(scene, &root);
-    let contacts = ContactLabels::sense(scene, g, height);
-    let iiw = Iiw::sense(&rays, g, &root, &contacts, height);
-    let frame = Frame {
-        pose: Some(g),
-        height,
-        root: Some(root),
-        rays: Some(&rays),
-        iiw: Some(&iiw),
-        contacts: Some(&contacts),
-        title: Some(title),
-        ..Frame::new(scene)
-    };
-    render::pixmap(&frame, &opts)
-}
-
 /// Two instants inside the activities of a pair (the pair shares its timings).
 pub fn activity_frames(p: &EvalPair) -> Vec<usize> {
     let s = &p.source.meta.script;
@@ -363,21 +328,21 @@ pub fn pair_sheet(
         if f >= out.global.len() {
             continue;
         }
-        cells.push(frame_cell(
+        cells.push(render::pose_cell(
             &p.source.scene,
             &p.source.global[f],
             p.source.skeleton.height,
             format!("{rule} source f{f}"),
             size,
         )?);
-        cells.push(frame_cell(
+        cells.push(render::pose_cell(
             &p.target.scene,
             &out.global[f],
             p.target.skeleton.height,
             format!("{model} f{f}"),
             size,
         )?);
-        cells.push(frame_cell(
+        cells.push(render::pose_cell(
             &p.target.scene,
             &p.target.global[f],
             p.target.skeleton.height,

@@ -14,6 +14,7 @@
 //!
 //! Pure functions: nothing here touches files.
 
+mod cell;
 mod draw;
 mod font;
 pub mod palette;
@@ -24,6 +25,7 @@ pub mod sheet;
 mod svg;
 pub mod view;
 
+pub use cell::pose_cell;
 pub use palette::{IIW_VISIBLE, RayClass, label_color, ray_class};
 pub use picture::Rgba;
 pub use view::{View, ViewKind};

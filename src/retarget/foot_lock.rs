@@ -6,7 +6,7 @@
 //! counts any grounded toe faster than 1 cm/s). The paper reports FS ≈ 0.02 without saying how
 //! its feet are kept; pinning planted feet is the standard remedy in motion synthesis.
 
-use crate::eval::metrics::TOE_GROUND_HEIGHT;
+use crate::sensing::contact::TOE_GROUND_HEIGHT;
 use crate::skeleton::{DEFAULT_HEIGHT, GlobalPose, Pose, Skeleton};
 use crate::solve::feet::{Leg, shift_foot};
 use glam::Vec3;

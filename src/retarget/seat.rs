@@ -5,9 +5,11 @@
 //! thigh joint sits only a centimetre or two inside its 10 cm sphere, so that error alone broke
 //! the seat contact (BI) in most broken frames. Users judge "seat reached" first.
 
-use crate::eval::metrics::BI_SPHERE_RADIUS;
 use crate::scene::{Label, Scene};
-use crate::skeleton::{GlobalPose, Joint, Pose, Skeleton};
+use crate::sensing::contact::{COLLIDER_RADIUS, ContactLabels};
+use crate::skeleton::{
+    CONTACT_SENSORS, DEFAULT_HEIGHT, Effector, GlobalPose, Joint, Pose, Skeleton,
+};
 use crate::solve::feet::{Leg, shift_foot};
 use glam::Vec3;
 
@@ -30,7 +32,7 @@ pub fn settle_on_seat(
     global: &mut GlobalPose,
 ) -> f32 {
     // The paper's fixed 10 cm colliders, as BI measures.
-    let radius = BI_SPHERE_RADIUS;
+    let radius = COLLIDER_RADIUS;
     let mut gap = f32::INFINITY;
     for j in BASE {
         let c = global.position(j);
@@ -55,6 +57,59 @@ pub fn settle_on_seat(
         shift_foot(skeleton, pose, global, leg, -down);
     }
     gap
+}
+
+/// The most a seated foot is lowered onto the floor (metres, for a 1.8 m body): a foot higher
+/// than this is lifted on purpose (crossed legs, feet on a rail), which is the key pose's business.
+pub const MAX_PLANT: f32 = 0.30;
+/// How far every contact sphere of a foot must clear the ground before the foot counts as lifted
+/// off it (metres, for a 1.8 m body): a foot at the edge of contact is left as solved, since
+/// sensing flickers there (fed the true key poses, a 0 margin moved a lifting foot 4 cm).
+pub const PLANT_CLEARANCE: f32 = 0.03;
+
+/// Seated feet the source keeps on the floor but the solve lifted off it (the generated key pose
+/// of a sitter often stretches its legs forward, toes 10–20 cm up): a foot whose contact spheres
+/// all clear the ground by [`PLANT_CLEARANCE`] is lowered straight down until its toe or ankle, whichever comes
+/// first, is at its rest height, by the same leg IK (the pelvis stays on the seat). Only while
+/// `remapped` has the base on a seat and that foot on the ground; a foot still in contact is
+/// left as solved. Returns how many feet were lowered.
+pub fn plant_seated_feet(
+    skeleton: &Skeleton,
+    remapped: &ContactLabels,
+    pose: &mut Pose,
+    global: &mut GlobalPose,
+) -> usize {
+    if remapped
+        .touches(Effector::Base)
+        .is_none_or(|l| matches!(l, Label::Ground | Label::Null))
+    {
+        return 0;
+    }
+    let s = skeleton.height / DEFAULT_HEIGHT;
+    let mut rest: Option<GlobalPose> = None;
+    let mut planted = 0;
+    for (leg, eff) in [
+        (Leg::Left, Effector::LeftFoot),
+        (Leg::Right, Effector::RightFoot),
+    ] {
+        let [_, _, ankle, toe] = leg.chain();
+        let grounded = CONTACT_SENSORS
+            .iter()
+            .filter(|c| c.effector == eff)
+            .any(|c| global.position(c.joint).y < c.radius(skeleton.height) + PLANT_CLEARANCE * s);
+        if remapped.touches(eff) != Some(Label::Ground) || grounded {
+            continue;
+        }
+        let toe_y = global.position(toe).y;
+        let rest = rest.get_or_insert_with(|| skeleton.forward(&skeleton.rest_pose()));
+        let drop =
+            (toe_y - rest.position(toe).y).min(global.position(ankle).y - rest.position(ankle).y);
+        if drop > 0.0 && drop <= MAX_PLANT * s {
+            shift_foot(skeleton, pose, global, leg, Vec3::new(0.0, -drop, 0.0));
+            planted += 1;
+        }
+    }
+    planted
 }
 
 #[cfg(test)]
@@ -85,7 +140,7 @@ mod tests {
             .iter()
             .map(|&j| g.position(j).y)
             .fold(f32::INFINITY, f32::min);
-        p.hips.y += 0.45 + BI_SPHERE_RADIUS + above - lowest;
+        p.hips.y += 0.45 + COLLIDER_RADIUS + above - lowest;
         p.hips.z -= 0.1;
         (scene, s, p)
     }
@@ -97,7 +152,7 @@ mod tests {
         let feet = [Joint::LeftToeBase, Joint::RightFoot].map(|j| g.position(j));
         assert!(BASE.iter().all(|&j| {
             scene
-                .sphere_contact(g.position(j), BI_SPHERE_RADIUS)
+                .sphere_contact(g.position(j), COLLIDER_RADIUS)
                 .is_none()
         }));
         let down = settle_on_seat(&scene, &s, Label::Chair, &mut pose, &mut g);
@@ -105,7 +160,7 @@ mod tests {
         let after = s.forward(&pose);
         assert!(BASE.iter().any(|&j| {
             scene
-                .sphere_contact(after.position(j), BI_SPHERE_RADIUS)
+                .sphere_contact(after.position(j), COLLIDER_RADIUS)
                 .is_some()
         }));
         for (j, want) in [Joint::LeftToeBase, Joint::RightFoot].iter().zip(feet) {
@@ -115,6 +170,46 @@ mod tests {
                 "{j:?} global stale"
             );
         }
+    }
+
+    #[test]
+    fn hovering_seated_feet_are_planted_and_the_pelvis_stays() {
+        let (_, s, mut pose) = seated(0.0);
+        // Knees straightened forward: the toes end well off the floor.
+        for leg in Leg::BOTH {
+            pose.rotations[leg.chain()[1].index()] = Quat::from_rotation_x(1.0);
+        }
+        let lifted = pose;
+        let mut g = s.forward(&pose);
+        let rest = s.forward(&s.rest_pose());
+        let toe = Joint::LeftToeBase;
+        assert!(g.position(toe).y > 0.1, "lifted: {}", g.position(toe).y);
+        let hips = g.position(Joint::Hips);
+        let mut contacts = ContactLabels::default();
+        let mut touch = |e: Effector, l: Label| {
+            contacts.body[e.index()] = true;
+            contacts.furniture[e.index()] = l;
+        };
+        touch(Effector::Base, Label::Chair);
+        touch(Effector::LeftFoot, Label::Ground);
+        // Only the foot the source has on the floor comes down.
+        let right_before = g.position(Joint::RightToeBase);
+        assert_eq!(plant_seated_feet(&s, &contacts, &mut pose, &mut g), 1);
+        let after = s.forward(&pose);
+        let low = (after.position(toe).y - rest.position(toe).y)
+            .min(after.position(Joint::LeftFoot).y - rest.position(Joint::LeftFoot).y);
+        assert!(low.abs() < 2e-3, "toe/ankle {low} m off their rest height");
+        assert!(after.position(Joint::Hips).distance(hips) < 1e-5);
+        assert!(after.position(Joint::RightToeBase).distance(right_before) < 1e-5);
+        assert!(
+            g.position(toe).distance(after.position(toe)) < 1e-4,
+            "global stale"
+        );
+        // Standing (no seat under the base): left alone.
+        contacts.furniture[Effector::Base.index()] = Label::Ground;
+        let mut q = lifted;
+        let mut gq = s.forward(&q);
+        assert_eq!(plant_seated_feet(&s, &contacts, &mut q, &mut gq), 0);
     }
 
     #[test]

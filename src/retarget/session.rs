@@ -8,7 +8,7 @@
 //! [`Session::step`] does both with a batch of one.
 
 use super::foot_lock::FootLock;
-use super::seat::settle_on_seat;
+use super::seat::{plant_seated_feet, settle_on_seat};
 use super::{LabelRules, RetargetError};
 use crate::infer::{Condition, Generated, Generator, ModelInfo};
 use crate::scene::{LABEL_COUNT, Label, Scene};
@@ -22,7 +22,7 @@ use crate::skeleton::{
     DEFAULT_HEIGHT, Effector, GlobalPose, JOINT_COUNT, Joint, JointFrame, KEY_JOINTS, Pose,
     Skeleton,
 };
-use crate::solve::hands::hand_target;
+use crate::solve::hands::{CORRESPONDENCE_RADIUS, hand_target, nearest_surface_target};
 use crate::solve::{LmSettings, SolveReport, Solver, Targets, Weights};
 use glam::Vec3;
 use rand::{RngExt, SeedableRng};
@@ -40,6 +40,9 @@ pub const ENGAGED_HAND_FACTOR: f32 = 4.0;
 /// How fast the trunk follows the base target (share of the remaining gap closed per frame):
 /// a contact that starts or ends moves the pelvis over a few frames, not in one jump.
 pub const BASE_FOLLOW: f32 = 0.5;
+/// How fast a targeted hand's key joints follow its target, per frame: 90 % of the way in about
+/// 15 frames (ENGAGE_FRAMES), so a reach to a surface of another kind is a reach, not a pop.
+pub const HAND_FOLLOW: f32 = 0.15;
 
 /// ω_r of the session solve. The paper's 0.1 multiplies a norm; on our squared residuals it held
 /// the body back: fed the TRUE key poses of a walking clip, feet lagged by 8–9 cm (test
@@ -140,6 +143,8 @@ pub struct Session {
     hand_frames: [u32; 2],
     /// Current shift of the trunk key joints toward the base target (world).
     base_shift: Vec3,
+    /// The same per hand (left, right), for the hand and (half) forearm key joints.
+    hand_shift: [Vec3; 2],
     feet: FootLock,
 }
 
@@ -204,6 +209,7 @@ impl Session {
             prev_pose: None,
             hand_frames: [0; 2],
             base_shift: Vec3::ZERO,
+            hand_shift: [Vec3::ZERO; 2],
             feet: FootLock::default(),
             cfg,
         })
@@ -241,7 +247,8 @@ impl Session {
         self.target_rays.cast(tar, &root);
 
         // Eq. 12 targets for the hands, and for the hips on a seat (the pelvis keeps its offset
-        // from the surface the same way); contacts with the floor keep to the key pose.
+        // from the surface the same way); across a remapped label, the nearest point of the new
+        // surface. Contacts with the floor keep to the key pose.
         let (src_rays, tar_rays, scratch) =
             (&self.source_rays, &self.target_rays, &mut self.scratch);
         let mut surface_target = |eff: Effector, joint: Joint, remapped: &ContactLabels| {
@@ -249,15 +256,15 @@ impl Session {
             if to == Label::Ground {
                 return None;
             }
-            hand_target(
-                g.position(joint),
-                src_rays,
-                tar_rays,
-                &root,
-                from,
-                to,
-                scratch,
-            )
+            let at = g.position(joint);
+            hand_target(at, src_rays, tar_rays, &root, from, to, scratch).or_else(|| {
+                // A surface of another kind (desk → board): no ray index pairs the two.
+                (from != to).then_some(())?;
+                let gap = src
+                    .closest_labelled_point(at, from, CORRESPONDENCE_RADIUS)
+                    .map_or(0.0, |q| q.distance);
+                nearest_surface_target(at, tar, to, gap)
+            })
         };
         let mut hand_targets = [None; 2];
         for (slot, &(eff, joint)) in HANDS.iter().enumerate() {
@@ -350,6 +357,22 @@ impl Session {
                 f.position += self.base_shift;
             }
         }
+        // A targeted hand's key joints follow its target likewise (the forearm half as far): the
+        // key pose answers the surface label, not the spot Eq. 12 picks, and left alone its hand
+        // joint holds the hand back from C_h (a desk → board reach stopped halfway).
+        for (slot, (hand, fore)) in [
+            (Joint::LeftHand, Joint::LeftForeArm),
+            (Joint::RightHand, Joint::RightForeArm),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            let [h, f] = [hand, fore].map(key_index);
+            let desired = p.hand_targets[slot].map_or(Vec3::ZERO, |t| t - world[h].position);
+            self.hand_shift[slot] = self.hand_shift[slot].lerp(desired, HAND_FOLLOW);
+            world[h].position += self.hand_shift[slot];
+            world[f].position += 0.5 * self.hand_shift[slot];
+        }
         let mut weights = self.cfg.weights;
         for (slot, (eff, _)) in HANDS.iter().enumerate() {
             let on = p.hand_targets[slot].is_some() && p.remapped.body[eff.index()];
@@ -385,6 +408,7 @@ impl Session {
                 &mut global,
             );
         }
+        plant_seated_feet(&self.skeleton, &p.remapped, &mut pose, &mut global);
         if self.cfg.foot_lock {
             self.feet
                 .apply(&self.skeleton, &mut pose, &mut global, self.cfg.fps);
@@ -475,3 +499,11 @@ fn fill_normal(rng: &mut ChaCha8Rng, z: &mut Vec<f32>, n: usize) {
 }
 
 const _: () = assert!(KEY_POSE_LEN == 135);
+
+/// Index of `joint` among the key joints (a key joint by construction).
+fn key_index(joint: Joint) -> usize {
+    KEY_JOINTS
+        .iter()
+        .position(|&j| j == joint)
+        .expect("a key joint")
+}

@@ -194,3 +194,61 @@ fn true_key_poses_reproduce_the_source_body() {
         "with foot lock: key-joint error worst {worst} m, mean {mean} m"
     );
 }
+
+#[test]
+fn hands_writing_on_a_desk_go_to_the_board_that_replaces_it() {
+    use crate::scene::Label;
+    use crate::skeleton::{Effector, Joint};
+    let pairs = crate::synth::dataset::regenerate_pairs(1, 7, None).unwrap();
+    let [src, dst] = pairs
+        .into_iter()
+        .find(|p| {
+            p[0].meta
+                .pair
+                .as_ref()
+                .is_some_and(|m| m.rule == "desk_to_board")
+        })
+        .expect("pair 6 is desk_to_board");
+    let target = Arc::new(dst.scene);
+    let mut cfg = SessionConfig::new(Arc::new(src.scene), target.clone());
+    cfg.height = src.clip.skeleton.height;
+    cfg.fps = src.clip.fps / 2.0;
+    let frames: Vec<_> = src.clip.poses.iter().step_by(2).copied().collect();
+    // The source sits; the target has no chair (chair → standing, as `eval` does).
+    for l in missing_surfaces(&cfg, &frames) {
+        cfg.rules.push(l, None);
+    }
+    let out = retarget_clip(cfg, &frames, shipped_models(), |_, _| {}).unwrap();
+    let (mut writing, mut targeted, mut on_board) = (0, 0, 0);
+    for o in &out {
+        for (slot, (eff, joint)) in [
+            (Effector::LeftHand, Joint::LeftHand),
+            (Effector::RightHand, Joint::RightHand),
+        ]
+        .into_iter()
+        .enumerate()
+        {
+            if o.source_contacts.touches(eff) != Some(Label::Desk) {
+                continue;
+            }
+            writing += 1;
+            targeted += usize::from(o.hand_targets[slot].is_some());
+            let hand = o.global.position(joint);
+            on_board += usize::from(
+                target
+                    .closest_labelled_point(hand, Label::Board, 0.15)
+                    .is_some(),
+            );
+        }
+    }
+    // Measured: 106 hand-frames, 106 targeted, 98 within 15 cm of the board (52 before the
+    // hand key joints followed their targets, 0 before the cross-label fallback).
+    assert!(
+        writing > 20,
+        "the source writes: {writing} hand-frames on the desk"
+    );
+    assert!(
+        targeted * 10 >= writing * 9 && on_board * 10 >= writing * 8,
+        "of {writing} hand-frames on the desk: {targeted} targeted, {on_board} within 15 cm of the board"
+    );
+}

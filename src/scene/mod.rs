@@ -328,6 +328,25 @@ impl Scene {
 
     /// Closest furniture point (ground excluded) strictly nearer than `max_distance`.
     pub fn closest_furniture_point(&self, p: Vec3, max_distance: f32) -> Option<SurfacePoint> {
+        self.closest_point_where(p, max_distance, |_| true)
+    }
+
+    /// Closest point of furniture labelled `label` strictly nearer than `max_distance`.
+    pub fn closest_labelled_point(
+        &self,
+        p: Vec3,
+        label: Label,
+        max_distance: f32,
+    ) -> Option<SurfacePoint> {
+        self.closest_point_where(p, max_distance, |l| l == label)
+    }
+
+    fn closest_point_where(
+        &self,
+        p: Vec3,
+        max_distance: f32,
+        keep: impl Fn(Label) -> bool,
+    ) -> Option<SurfacePoint> {
         if self.tris.is_empty() {
             return None;
         }
@@ -343,6 +362,9 @@ impl Scene {
                 return true;
             }
             for id in node.first_index..node.first_index + node.prim_count {
+                if !keep(self.labels[id as usize]) {
+                    continue;
+                }
                 let t = &self.tris[id as usize];
                 let q = geom::closest_point_on_triangle(pa, t.v0, t.v1, t.v2);
                 let d2 = (q - pa).length_squared();

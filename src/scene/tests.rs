@@ -64,6 +64,38 @@ fn closest_point_prefers_nearest_surface() {
 }
 
 #[test]
+fn closest_labelled_point_skips_other_labels() {
+    // A board face (z = 1) right behind a nearer desk top.
+    let desk = Mesh::cuboid(
+        "desk",
+        Label::Desk,
+        vec3(-0.5, 0.0, 0.2),
+        vec3(0.5, 0.75, 0.8),
+    );
+    let board = Mesh::cuboid(
+        "board",
+        Label::Board,
+        vec3(-0.5, 0.9, 1.0),
+        vec3(0.5, 1.8, 1.02),
+    );
+    let s = Scene::build("test", vec![desk, board], &SceneLimits::default()).unwrap();
+    let hand = vec3(0.0, 0.8, 0.5);
+    assert_eq!(
+        s.closest_furniture_point(hand, 1.0).unwrap().label,
+        Label::Desk
+    );
+    let b = s.closest_labelled_point(hand, Label::Board, 1.0).unwrap();
+    assert_eq!(b.label, Label::Board);
+    assert!(
+        (b.point - vec3(0.0, 0.9, 1.0)).length() < 1e-5,
+        "{}",
+        b.point
+    );
+    assert!(s.closest_labelled_point(hand, Label::Board, 0.5).is_none());
+    assert!(s.closest_labelled_point(hand, Label::Bed, 10.0).is_none());
+}
+
+#[test]
 fn transforms_are_applied() {
     let m = Mesh::cuboid(
         "chair",

@@ -5,6 +5,16 @@ use crate::scene::{LABEL_COUNT, Label, Scene};
 use crate::skeleton::{CONTACT_SENSORS, EFFECTOR_COUNT, Effector, GlobalPose};
 use serde::{Deserialize, Serialize};
 
+/// A toe-base joint is on the ground below this height, metres for a 1.8 m body (its rest
+/// height is 0.02 m): 2 cm of tolerance over the planted toe. One value for the data check
+/// (`synth::check`), FS (`eval::metrics`) and foot locking (`retarget::foot_lock`).
+pub const TOE_GROUND_HEIGHT: f32 = 0.04;
+/// A toe on the ground moving horizontally faster than this slides (FS, DESIGN §2), m/s.
+pub const SLIDE_SPEED: f32 = 0.01;
+/// Radius of the collider sphere around a key joint, metres, not scaled by height (paper: the
+/// fixed 10 cm colliders of BI). Seat settling (`retarget::seat`) aims for the same contact.
+pub const COLLIDER_RADIUS: f32 = 0.10;
+
 /// c^b and c^f for the six effectors, in `Effector` order.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub struct ContactLabels {

@@ -7,7 +7,7 @@
 //! Target hand = Σ r_j (hand − cp^src_j + cp^tar_j): the hand keeps its offset from the surface
 //! points near it, carried over to where those points are in the target.
 
-use crate::scene::Label;
+use crate::scene::{Label, Scene};
 use crate::sensing::rays::{InterFaceRays, RAY_COUNT};
 use crate::sensing::root::Root;
 use glam::Vec3;
@@ -42,6 +42,21 @@ pub fn hand_target(
         }
     }
     eq12(scratch).map(|shift| hand + shift)
+}
+
+/// The hand's target when its surface changes kind (a remapped label: desk → board), where
+/// Eq. 12 has nothing to pair: the same ray index does not see a desk top in one scene and a
+/// board face in the other. The nearest point of the target's `label` surface within
+/// [`CORRESPONDENCE_RADIUS`] of the hand, moved back toward the hand by `offset` (the hand's own
+/// gap to the surface it touched in the source), so it touches the new surface as it did the old.
+pub fn nearest_surface_target(
+    hand: Vec3,
+    target: &Scene,
+    label: Label,
+    offset: f32,
+) -> Option<Vec3> {
+    let q = target.closest_labelled_point(hand, label, CORRESPONDENCE_RADIUS)?;
+    Some(q.point + (hand - q.point).normalize_or_zero() * offset)
 }
 
 /// Σ r_j (cp^tar_j − cp^src_j) from (d_j, cp^tar_j − cp^src_j) pairs.
@@ -93,6 +108,26 @@ mod tests {
             r.labels[i] = l;
         }
         r
+    }
+
+    #[test]
+    fn a_hand_moved_to_a_surface_of_another_kind_keeps_its_gap() {
+        use crate::scene::{Mesh, SceneLimits};
+        let board = Mesh::cuboid(
+            "board",
+            Label::Board,
+            Vec3::new(-0.5, 0.9, 1.0),
+            Vec3::new(0.5, 1.8, 1.02),
+        );
+        let scene = Scene::build("board", vec![board], &SceneLimits::default()).unwrap();
+        // A hand writing 3 cm above a desk top, 0.4 m in front of the board face.
+        let hand = Vec3::new(0.1, 1.2, 0.6);
+        let t = nearest_surface_target(hand, &scene, Label::Board, 0.03).unwrap();
+        assert!((t - Vec3::new(0.1, 1.2, 0.97)).length() < 1e-5, "{t}");
+        // Out of reach, or no such surface: no target.
+        let far = Vec3::new(0.1, 1.2, 1.0 - CORRESPONDENCE_RADIUS - 0.05);
+        assert!(nearest_surface_target(far, &scene, Label::Board, 0.03).is_none());
+        assert!(nearest_surface_target(hand, &scene, Label::Desk, 0.03).is_none());
     }
 
     #[test]

@@ -3,7 +3,7 @@
 //! anatomical knee/elbow bending, and agreement of sensed contacts with the script's intent.
 
 use crate::scene::{Label, Scene};
-use crate::sensing::contact::ContactLabels;
+use crate::sensing::contact::{ContactLabels, SLIDE_SPEED, TOE_GROUND_HEIGHT};
 use crate::skeleton::{CONTACT_SENSORS, EFFECTOR_COUNT, Effector, Joint};
 use crate::synth::motion::perform::Clip;
 use glam::Vec3;
@@ -14,11 +14,6 @@ pub const MAX_PENETRATION: f32 = 0.02;
 pub const MAX_FOOT_SLIDING: f32 = 0.02;
 pub const MAX_SEAT_GAP: f32 = 0.03;
 pub const MIN_CONTACT_AGREEMENT: f32 = 0.95;
-/// A toe on the ground moving horizontally faster than this slides (FS, DESIGN §2), m/s.
-pub const SLIDE_SPEED: f32 = 0.01;
-/// A toe-base joint is on the ground below this height, metres for a 1.8 m body (its rest
-/// height is 0.02 m): 2 cm of tolerance over the planted toe.
-pub const TOE_GROUND_HEIGHT: f32 = 0.04;
 
 /// Smoothness bounds: no joint moves faster or accelerates harder than this (no pops).
 pub const MAX_JOINT_SPEED: f32 = 6.0;

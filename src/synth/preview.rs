@@ -1,11 +1,7 @@
 //! Pictures of synthesized clips: a few frames of each, with rays coloured by IIW.
 
-use crate::render::{self, Frame, RenderError, RenderOptions, sheet};
+use crate::render::{self, RenderError, sheet};
 use crate::scene::Scene;
-use crate::sensing::contact::ContactLabels;
-use crate::sensing::iiw::Iiw;
-use crate::sensing::rays::InterFaceRays;
-use crate::sensing::root::Root;
 use crate::synth::motion::perform::Clip;
 
 /// Render frames `frames` of `clip` (each a top + side view) at `size` px per view.
@@ -16,31 +12,12 @@ pub fn clip_cells(
     size: u32,
     title: &str,
 ) -> Result<Vec<tiny_skia::Pixmap>, RenderError> {
-    let h = clip.skeleton.height;
-    let opts = RenderOptions {
-        extent: render::Extent::Fixed { side: 3.2 },
-        ..RenderOptions::square(size)
-    };
     frames
         .iter()
         .filter(|&&i| i < clip.len())
         .map(|&i| {
-            let g = clip.global(i);
-            let root = Root::from_pose(&g);
-            let rays = InterFaceRays::sense(scene, &root);
-            let contacts = ContactLabels::sense(scene, &g, h);
-            let iiw = Iiw::sense(&rays, &g, &root, &contacts, h);
-            let frame = Frame {
-                pose: Some(&g),
-                height: h,
-                root: Some(root),
-                rays: Some(&rays),
-                iiw: Some(&iiw),
-                contacts: Some(&contacts),
-                title: Some(format!("{title} f{i} {}", clip.segments[i])),
-                ..Frame::new(scene)
-            };
-            render::pixmap(&frame, &opts)
+            let title = format!("{title} f{i} {}", clip.segments[i]);
+            render::pose_cell(scene, &clip.global(i), clip.skeleton.height, title, size)
         })
         .collect()
 }
