@@ -161,6 +161,19 @@ pub const KEY_JOINTS: [Joint; 15] = [
     RightFoot,
     RightToeBase,
 ];
+
+/// Index of `j` in [`KEY_JOINTS`]; panics (at compile time where used in a const) for a joint
+/// that is not a key joint.
+pub const fn key_slot(j: Joint) -> usize {
+    let mut i = 0;
+    while i < KEY_JOINTS.len() {
+        if KEY_JOINTS[i] as usize == j as usize {
+            return i;
+        }
+        i += 1;
+    }
+    panic!("not a key joint")
+}
 /// Numbers per joint frame: position, up, forward.
 pub const FRAME_DIM: usize = 9;
 

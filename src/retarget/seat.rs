@@ -1,9 +1,11 @@
-//! Seat contact: when the source sits (base effector on furniture) and the solved pelvis
-//! hovers above the target's seat, lower the trunk straight down onto it, keeping the feet.
+//! Seat contact, while the source sits (base effector on furniture): a solved pelvis hovering
+//! above the target's seat is lowered straight onto it, keeping the feet
+//! ([`settle_on_seat`]); seated feet the solve lifted off the floor are put back on it
+//! ([`plant_seated_feet`]).
 //!
-//! Why: the base follows the key pose and the Eq. 12 base target to within 3–5 cm, but a seated
-//! thigh joint sits only a centimetre or two inside its 10 cm sphere, so that error alone broke
-//! the seat contact (BI) in most broken frames. Users judge "seat reached" first.
+//! Why: the solved pelvis stays 2.8 cm (median) / 5.5 cm (p90) off the Eq. 12 base target, and a
+//! seated thigh joint sits only a centimetre or two inside its 10 cm sphere, so that error alone
+//! broke the seat contact (BI) in most broken frames. Users judge "seat reached" first.
 
 use crate::scene::{Label, Scene};
 use crate::sensing::contact::{COLLIDER_RADIUS, ContactLabels};
@@ -68,25 +70,19 @@ pub const MAX_PLANT: f32 = 0.30;
 pub const PLANT_CLEARANCE: f32 = 0.03;
 
 /// Seated feet the source keeps on the floor but the solve lifted off it (the generated key pose
-/// of a sitter often stretches its legs forward, toes 10–20 cm up): a foot whose contact spheres
-/// all clear the ground by [`PLANT_CLEARANCE`] is lowered straight down until its toe or ankle, whichever comes
-/// first, is at its rest height, by the same leg IK (the pelvis stays on the seat). Only while
-/// `remapped` has the base on a seat and that foot on the ground; a foot still in contact is
-/// left as solved. Returns how many feet were lowered.
+/// of a sitter often stretches its legs forward, toes 10–20 cm up). For a seated character (the
+/// caller's test, as for [`settle_on_seat`]): a foot that `remapped` has on the ground and whose
+/// contact spheres all clear it by [`PLANT_CLEARANCE`] is lowered straight down until its toe or
+/// ankle, whichever comes first, is at its height in `rest` (the skeleton's rest pose, forward),
+/// by the same leg IK; the pelvis stays. Returns how many feet were lowered.
 pub fn plant_seated_feet(
     skeleton: &Skeleton,
+    rest: &GlobalPose,
     remapped: &ContactLabels,
     pose: &mut Pose,
     global: &mut GlobalPose,
 ) -> usize {
-    if remapped
-        .touches(Effector::Base)
-        .is_none_or(|l| matches!(l, Label::Ground | Label::Null))
-    {
-        return 0;
-    }
     let s = skeleton.height / DEFAULT_HEIGHT;
-    let mut rest: Option<GlobalPose> = None;
     let mut planted = 0;
     for (leg, eff) in [
         (Leg::Left, Effector::LeftFoot),
@@ -100,10 +96,8 @@ pub fn plant_seated_feet(
         if remapped.touches(eff) != Some(Label::Ground) || grounded {
             continue;
         }
-        let toe_y = global.position(toe).y;
-        let rest = rest.get_or_insert_with(|| skeleton.forward(&skeleton.rest_pose()));
-        let drop =
-            (toe_y - rest.position(toe).y).min(global.position(ankle).y - rest.position(ankle).y);
+        let drop = (global.position(toe).y - rest.position(toe).y)
+            .min(global.position(ankle).y - rest.position(ankle).y);
         if drop > 0.0 && drop <= MAX_PLANT * s {
             shift_foot(skeleton, pose, global, leg, Vec3::new(0.0, -drop, 0.0));
             planted += 1;
@@ -179,7 +173,6 @@ mod tests {
         for leg in Leg::BOTH {
             pose.rotations[leg.chain()[1].index()] = Quat::from_rotation_x(1.0);
         }
-        let lifted = pose;
         let mut g = s.forward(&pose);
         let rest = s.forward(&s.rest_pose());
         let toe = Joint::LeftToeBase;
@@ -190,11 +183,13 @@ mod tests {
             contacts.body[e.index()] = true;
             contacts.furniture[e.index()] = l;
         };
-        touch(Effector::Base, Label::Chair);
         touch(Effector::LeftFoot, Label::Ground);
         // Only the foot the source has on the floor comes down.
         let right_before = g.position(Joint::RightToeBase);
-        assert_eq!(plant_seated_feet(&s, &contacts, &mut pose, &mut g), 1);
+        assert_eq!(
+            plant_seated_feet(&s, &rest, &contacts, &mut pose, &mut g),
+            1
+        );
         let after = s.forward(&pose);
         let low = (after.position(toe).y - rest.position(toe).y)
             .min(after.position(Joint::LeftFoot).y - rest.position(Joint::LeftFoot).y);
@@ -205,11 +200,13 @@ mod tests {
             g.position(toe).distance(after.position(toe)) < 1e-4,
             "global stale"
         );
-        // Standing (no seat under the base): left alone.
-        contacts.furniture[Effector::Base.index()] = Label::Ground;
-        let mut q = lifted;
-        let mut gq = s.forward(&q);
-        assert_eq!(plant_seated_feet(&s, &contacts, &mut q, &mut gq), 0);
+        // A foot still touching (the one just planted) is left as solved.
+        let planted = pose;
+        assert_eq!(
+            plant_seated_feet(&s, &rest, &contacts, &mut pose, &mut g),
+            0
+        );
+        assert_eq!(pose, planted);
     }
 
     #[test]

@@ -20,7 +20,7 @@ use crate::sensing::root::{Root, RootVelocity, VELOCITY_HISTORY};
 use crate::sensing::voxel::Voxel;
 use crate::skeleton::{
     DEFAULT_HEIGHT, Effector, GlobalPose, JOINT_COUNT, Joint, JointFrame, KEY_JOINTS, Pose,
-    Skeleton,
+    Skeleton, key_slot,
 };
 use crate::solve::hands::{CORRESPONDENCE_RADIUS, hand_target, nearest_surface_target};
 use crate::solve::{LmSettings, SolveReport, Solver, Targets, Weights};
@@ -146,6 +146,8 @@ pub struct Session {
     /// The same per hand (left, right), for the hand and (half) forearm key joints.
     hand_shift: [Vec3; 2],
     feet: FootLock,
+    /// The skeleton's rest pose, forward (the rest heights of the feet for seat planting).
+    rest: GlobalPose,
 }
 
 #[derive(Clone, Copy)]
@@ -164,6 +166,20 @@ const HANDS: [(Effector, Joint); 2] = [
     (Effector::LeftHand, Joint::LeftHand),
     (Effector::RightHand, Joint::RightHand),
 ];
+/// Key-pose slots of each hand and its forearm, in `HANDS` order.
+const HAND_KEY_SLOTS: [(usize, usize); 2] = {
+    let mut out = [(0, 0); 2];
+    let mut i = 0;
+    while i < HANDS.len() {
+        let hand = HANDS[i].1;
+        let Some(fore) = hand.parent() else {
+            panic!("a hand hangs from its forearm")
+        };
+        out[i] = (key_slot(hand), key_slot(fore));
+        i += 1;
+    }
+    out
+};
 
 impl Session {
     pub fn new(cfg: SessionConfig, info: &ModelInfo) -> Result<Session, RetargetError> {
@@ -184,8 +200,10 @@ impl Session {
             ray_label_onehot: vec![0.0; RAY_COUNT * LABEL_COUNT],
             ..Condition::default()
         };
+        let skeleton = Skeleton::new(cfg.height);
         Ok(Session {
-            skeleton: Skeleton::new(cfg.height),
+            rest: skeleton.forward(&skeleton.rest_pose()),
+            skeleton,
             needs_rays: info.needs_rays,
             needs_voxel: info.needs_voxel,
             needs_cylinder: info.needs_cylinder,
@@ -259,7 +277,9 @@ impl Session {
             let at = g.position(joint);
             hand_target(at, src_rays, tar_rays, &root, from, to, scratch).or_else(|| {
                 // A surface of another kind (desk → board): no ray index pairs the two.
-                (from != to).then_some(())?;
+                if from == to {
+                    return None;
+                }
                 let gap = src
                     .closest_labelled_point(at, from, CORRESPONDENCE_RADIUS)
                     .map_or(0.0, |q| q.distance);
@@ -360,14 +380,7 @@ impl Session {
         // A targeted hand's key joints follow its target likewise (the forearm half as far): the
         // key pose answers the surface label, not the spot Eq. 12 picks, and left alone its hand
         // joint holds the hand back from C_h (a desk → board reach stopped halfway).
-        for (slot, (hand, fore)) in [
-            (Joint::LeftHand, Joint::LeftForeArm),
-            (Joint::RightHand, Joint::RightForeArm),
-        ]
-        .into_iter()
-        .enumerate()
-        {
-            let [h, f] = [hand, fore].map(key_index);
+        for (slot, &(h, f)) in HAND_KEY_SLOTS.iter().enumerate() {
             let desired = p.hand_targets[slot].map_or(Vec3::ZERO, |t| t - world[h].position);
             self.hand_shift[slot] = self.hand_shift[slot].lerp(desired, HAND_FOLLOW);
             world[h].position += self.hand_shift[slot];
@@ -407,8 +420,14 @@ impl Session {
                 &mut pose,
                 &mut global,
             );
+            plant_seated_feet(
+                &self.skeleton,
+                &self.rest,
+                &p.remapped,
+                &mut pose,
+                &mut global,
+            );
         }
-        plant_seated_feet(&self.skeleton, &p.remapped, &mut pose, &mut global);
         if self.cfg.foot_lock {
             self.feet
                 .apply(&self.skeleton, &mut pose, &mut global, self.cfg.fps);
@@ -499,11 +518,3 @@ fn fill_normal(rng: &mut ChaCha8Rng, z: &mut Vec<f32>, n: usize) {
 }
 
 const _: () = assert!(KEY_POSE_LEN == 135);
-
-/// Index of `joint` among the key joints (a key joint by construction).
-fn key_index(joint: Joint) -> usize {
-    KEY_JOINTS
-        .iter()
-        .position(|&j| j == joint)
-        .expect("a key joint")
-}

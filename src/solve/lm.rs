@@ -5,7 +5,9 @@
 //! joint's world-space rotation axis. No finite differences.
 
 use super::linalg::cholesky_solve;
-use crate::skeleton::{GlobalPose, JOINT_COUNT, Joint, JointFrame, KEY_JOINTS, Pose, Skeleton};
+use crate::skeleton::{
+    GlobalPose, JOINT_COUNT, Joint, JointFrame, KEY_JOINTS, Pose, Skeleton, key_slot,
+};
 use glam::{Quat, Vec3};
 
 /// Unknowns: hips translation (3) + one rotation vector per joint (25 × 3; the hips' is the
@@ -248,18 +250,6 @@ const _: () = assert!(
     SYS == PARAMS - 9,
     "only the three end joints' rotations are uncoupled"
 );
-
-/// Index of `j` in `KEY_JOINTS`.
-const fn key_slot(j: Joint) -> usize {
-    let mut i = 0;
-    while i < 15 {
-        if KEY_JOINTS[i] as usize == j as usize {
-            return i;
-        }
-        i += 1;
-    }
-    panic!("not a key joint")
-}
 
 /// One key joint's (or hand target's) weighted Jacobian block, column-major over its compact
 /// columns, and its weighted residuals; unused rows stay zero.
