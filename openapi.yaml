@@ -141,6 +141,15 @@ paths:
         required: false
         schema:
           type: string
+      - name: rig
+        in: query
+        description: |-
+          The rig of a BVH answer: `input` (default for a BVH body: the body's own joints,
+          hierarchy, OFFSETs and channels, as the `retarget` CLI writes) or `canonical` (the
+          25-joint canonical skeleton; always so for a JSON body).
+        required: false
+        schema:
+          type: string
       requestBody:
         description: 'The source clip: motion JSON (canonical poses) or a BVH file of any supported rig'
         content:
@@ -149,7 +158,7 @@ paths:
           text/plain: {}
       responses:
         '200':
-          description: The retargeted clip (canonical skeleton), one frame per input frame
+          description: 'The retargeted clip, one frame per input frame: BVH on the body''s own rig (`rig=input`, the default for a BVH body) or on the canonical skeleton; JSON on the canonical skeleton'
           content:
             application/json: {}
             application/x-bvh: {}

@@ -22,6 +22,9 @@ use tokio_stream::wrappers::ReceiverStream;
 const FRAMES: usize = 75;
 /// Largest allowed distance between two interfaces' joint positions, metres.
 const TOLERANCE: f32 = 1e-4;
+/// The same for answers on the client's rig against the CLI's BVH, whose channels are written
+/// with 6 decimals (of degrees: 1e-6° over a 1 m chain is far below this).
+const RIG_TOLERANCE: f32 = 1e-4;
 
 type World = Vec<[Vec3; JOINT_COUNT]>;
 
@@ -163,6 +166,17 @@ fn scene_id(id: &str) -> Option<proto::SceneRef> {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn every_interface_retargets_a_bvh_clip_to_the_same_poses() {
+    parity(None).await;
+}
+
+/// The same frames played at 60 FPS: every interface converts the rate inside the session.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn every_interface_retargets_a_60_fps_clip_to_the_same_poses() {
+    parity(Some(1.0 / 60.0)).await;
+}
+
+/// `frame_time`: replaces the clip's own (seconds per frame).
+async fn parity(frame_time: Option<f64>) {
     let dir = tempfile::tempdir().unwrap();
     let p = |n: &str| dir.path().join(n).display().to_string();
     run_ok(&[
@@ -189,10 +203,26 @@ async fn every_interface_retargets_a_bvh_clip_to_the_same_poses() {
         &p("target.glb"),
     ]);
     let full = std::fs::read_to_string(p("full.bvh")).unwrap();
-    let text = truncate_bvh(&full, FRAMES);
+    let mut text = truncate_bvh(&full, FRAMES);
+    if let Some(t) = frame_time {
+        text = text
+            .lines()
+            .map(|l| match l.trim_start().starts_with("Frame Time:") {
+                true => format!("Frame Time: {t:.7}\n"),
+                false => format!("{l}\n"),
+            })
+            .collect();
+    }
     std::fs::write(p("clip.bvh"), &text).unwrap();
     let file = bvh::parse("clip.bvh", &text).unwrap();
     assert_eq!(file.frames.len(), FRAMES);
+    if let Some(t) = frame_time {
+        assert!(
+            (file.fps() - 1.0 / t as f32).abs() < 1e-2,
+            "{} FPS",
+            file.fps()
+        );
+    }
     let source_glb = std::fs::read(p("source.glb")).unwrap();
     let target_glb = std::fs::read(p("target.glb")).unwrap();
 
@@ -318,8 +348,10 @@ async fn every_interface_retargets_a_bvh_clip_to_the_same_poses() {
                 frames.push(f);
             }
         }
-        world_of_frames(&frames)
+        frames
     };
+    let stream_rig = stream;
+    let stream = world_of_frames(&stream_rig);
 
     // RetargetClip.
     let clip = {
@@ -358,6 +390,49 @@ async fn every_interface_retargets_a_bvh_clip_to_the_same_poses() {
         world_of_json(&r.text().await.unwrap())
     };
 
+    // REST, BVH in and out: the body's own rig, the very file the CLI wrote.
+    let rest_bvh = reqwest::Client::new()
+        .post(format!(
+            "{}/v1/retarget?source={source}&target={target}",
+            server.http
+        ))
+        .header("content-type", "application/x-bvh")
+        .header("accept", "application/x-bvh")
+        .body(text.clone())
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(rest_bvh.status(), 200);
+    let cli_bvh = std::fs::read_to_string(p("out.bvh")).unwrap();
+    assert!(
+        rest_bvh.text().await.unwrap() == cli_bvh,
+        "POST /v1/retarget (Accept: BVH) differs from the CLI's BVH"
+    );
+
+    // The stream's answers on the client's rig (`RetargetedFrame.rig`), against the CLI's BVH
+    // on the input rig: the BVH writer and the rig poser are separate implementations.
+    let written = MotionClip::from_bvh(
+        &bvh::parse("out.bvh", &cli_bvh).unwrap(),
+        &BvhImport::CENTIMETRES,
+    );
+    let mut rig_worst = 0.0f32;
+    for (f, answer) in stream_rig.iter().enumerate() {
+        let rig = answer.rig.as_ref().expect("an answer on the client's rig");
+        assert_eq!(rig.world.len(), rig_of(&file).skeleton.joint_names.len());
+        assert_eq!(rig.local_rotations.len(), rig.world.len());
+        for (i, &(want, _)) in written.frames[f].iter().enumerate() {
+            let got = rig.world[i].position.as_ref().unwrap();
+            rig_worst = rig_worst.max(want.distance(Vec3::new(got.x, got.y, got.z)));
+        }
+    }
+    eprintln!(
+        "parity: gRPC answers on the client's rig vs the CLI's BVH: worst joint {rig_worst:.2e} m"
+    );
+    assert!(
+        rig_worst <= RIG_TOLERANCE,
+        "rig answers differ by {rig_worst} m"
+    );
+
     for (name, other) in [
         ("Session", &local),
         ("gRPC Retarget", &stream),
@@ -365,7 +440,10 @@ async fn every_interface_retargets_a_bvh_clip_to_the_same_poses() {
         ("POST /v1/retarget", &rest),
     ] {
         let (d, f, j) = worst(&cli, other);
-        eprintln!("parity: {name} vs the CLI: worst joint {d:.2e} m");
+        eprintln!(
+            "parity at {} FPS: {name} vs the CLI: worst joint {d:.2e} m",
+            file.fps()
+        );
         assert!(
             d <= TOLERANCE,
             "{name} differs from the CLI by {d} m (frame {f}, joint {})",

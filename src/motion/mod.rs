@@ -13,6 +13,7 @@ pub mod bvh;
 pub mod clip;
 pub mod json;
 pub mod rig;
+pub mod rig_pose;
 
 #[cfg(test)]
 mod mapping_tests;

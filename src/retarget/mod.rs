@@ -131,8 +131,7 @@ pub fn seated_without_seat(cfg: &SessionConfig, poses: &[Pose]) -> Vec<usize> {
 
 /// Retarget a whole clip (canonical poses at `cfg.fps`) with one session. Checks the clip first
 /// (empty, non-finite joints) and that the target can host the interaction; then answers every
-/// frame in order. A clip at another rate than [`MODEL_FPS`] is retargeted at that rate
-/// ([`rate`]) and answered at its own. `progress` is called with (done, total) frames.
+/// frame in order, at the clip's own rate (the session steps at [`MODEL_FPS`], [`rate`]). `progress` is called with (done, total) frames.
 pub fn retarget_clip(
     cfg: SessionConfig,
     poses: &[Pose],
@@ -154,44 +153,14 @@ pub fn retarget_clip(
             .join(", ");
         return Err(RetargetError::NoSurface { labels });
     }
-    if (cfg.fps - MODEL_FPS).abs() < 1e-3 {
-        let mut s = Session::new(cfg, g.info())?;
-        let mut out = Vec::with_capacity(poses.len());
-        for p in poses {
-            out.push(s.step(p, g)?);
-            progress(out.len(), poses.len());
-        }
-        return Ok(out);
+    // Another rate than the models' is converted inside the session (`rate::Clock`).
+    let mut s = Session::new(cfg, g.info())?;
+    let mut out = Vec::with_capacity(poses.len());
+    for p in poses {
+        out.push(s.step(p, g)?);
+        progress(out.len(), poses.len());
     }
-    // Another rate: retarget at the models' rate, then answer every frame of the clip's own.
-    check_fps(cfg.fps)?;
-    let fps = cfg.fps;
-    let ticks = rate::resample(poses, fps, MODEL_FPS);
-    let mut s = Session::new(
-        SessionConfig {
-            fps: MODEL_FPS,
-            ..cfg
-        },
-        g.info(),
-    )?;
-    let mut at_model_rate = Vec::with_capacity(ticks.len());
-    for p in &ticks {
-        at_model_rate.push(s.step(p, g)?);
-        progress(at_model_rate.len() * poses.len() / ticks.len(), poses.len());
-    }
-    let solved: Vec<Pose> = at_model_rate.iter().map(|o| o.pose).collect();
-    let skeleton = Skeleton::new(s.config().height);
-    Ok((0..poses.len())
-        .map(|i| {
-            let t = i as f32 / fps;
-            let nearest = ((t * MODEL_FPS).round() as usize).min(at_model_rate.len() - 1);
-            let mut o = at_model_rate[nearest].clone();
-            o.index = i as u64;
-            o.pose = rate::pose_at(&solved, MODEL_FPS, t);
-            o.global = skeleton.forward(&o.pose);
-            o
-        })
-        .collect())
+    Ok(out)
 }
 
 #[cfg(test)]

@@ -9,6 +9,7 @@
 
 use super::foot_lock::FootLock;
 use super::options::{MODEL_FPS, Method, check_fps, check_height, default_weights};
+use super::rate::Clock;
 use super::seat::{plant_seated_feet, raise_trunk, settle_on_seat};
 use super::{LabelRules, RetargetError};
 use crate::infer::{Condition, Generated, Generator, ModelInfo};
@@ -171,6 +172,10 @@ pub struct Session {
     /// Faithful method: how much each joint group follows the source (1) or the generated key
     /// pose (0), smoothed over frames; `None` before the first frame.
     fidelity: Option<Fidelity>,
+    /// The client's frames (at `cfg.fps`) to model ticks and back ([`rate`](super::rate)).
+    clock: Clock,
+    /// Source poses of the ticks the last pushed frame calls for.
+    ticks: Vec<Pose>,
 }
 
 #[derive(Clone, Copy)]
@@ -359,6 +364,8 @@ impl Session {
             leg_length: leg,
             feet: FootLock::default(),
             fidelity: None,
+            clock: Clock::new(cfg.fps),
+            ticks: Vec::with_capacity(8),
             cfg,
         })
     }
@@ -380,7 +387,29 @@ impl Session {
         &self.condition
     }
 
-    /// Stage 1: sense the source frame (canonical pose, world space, metres, Y up) and fill the
+    /// Takes the client's next frame (at `cfg.fps`) and returns how many model ticks it calls
+    /// for; run each with [`Session::tick`], [`Session::prepare`] and [`Session::finish`],
+    /// then read the frame's answer with [`Session::answer`]. At 30 FPS every frame is one
+    /// tick.
+    pub fn push(&mut self, frame: &Pose) -> Result<usize, RetargetError> {
+        let frame = checked(frame, self.clock.frames())?;
+        self.clock.push(&frame, &mut self.ticks);
+        Ok(self.ticks.len())
+    }
+
+    /// The source pose of tick `i` of the last pushed frame.
+    pub fn tick(&self, i: usize) -> Option<Pose> {
+        self.ticks.get(i).copied()
+    }
+
+    /// The answer to the last pushed frame, once its ticks are finished.
+    pub fn answer(&self) -> Result<StepOutput, RetargetError> {
+        self.clock
+            .answer(&self.skeleton)
+            .ok_or(RetargetError::Order)
+    }
+
+    /// Stage 1 of a model tick: sense the source frame (canonical pose, world space, metres, Y up) and fill the
     /// network condition. Calling it twice without `finish` replaces the pending frame.
     pub fn prepare(&mut self, frame: &Pose) -> Result<&Condition, RetargetError> {
         let t0 = Instant::now();
@@ -633,14 +662,14 @@ impl Session {
         }
         if self.cfg.foot_lock {
             self.feet
-                .apply(&self.skeleton, &mut pose, &mut global, self.cfg.fps, keep);
+                .apply(&self.skeleton, &mut pose, &mut global, MODEL_FPS, keep);
         }
         let index = self.frames;
         self.frames += 1;
         self.prev_root = Some(p.root);
         self.prev_key = Some(key);
         self.prev_pose = Some(pose);
-        Ok(StepOutput {
+        let out = StepOutput {
             index,
             pose,
             global,
@@ -655,7 +684,9 @@ impl Session {
                 inference: Duration::ZERO,
                 solve: t0.elapsed(),
             },
-        })
+        };
+        self.clock.ticked(p.source_pose, out.clone());
+        Ok(out)
     }
 
     /// Faithful: the key-joint targets move from the generated key pose to the source's own,
@@ -714,8 +745,21 @@ impl Session {
         }
     }
 
-    /// Both stages, inference as a batch of one.
+    /// One client frame (at `cfg.fps`): its model ticks, each with inference as a batch of
+    /// one, then its answer.
     pub fn step(&mut self, frame: &Pose, g: &dyn Generator) -> Result<StepOutput, RetargetError> {
+        let mut inference = Duration::ZERO;
+        for i in 0..self.push(frame)? {
+            let tick = self.ticks[i];
+            inference += self.step_tick(&tick, g)?.timings.inference;
+        }
+        let mut out = self.answer()?;
+        out.timings.inference = inference;
+        Ok(out)
+    }
+
+    /// One model tick, inference as a batch of one.
+    fn step_tick(&mut self, frame: &Pose, g: &dyn Generator) -> Result<StepOutput, RetargetError> {
         self.prepare(frame)?;
         let t = Instant::now();
         // The output buffer is reused frame to frame (taken out so `finish` can borrow self).

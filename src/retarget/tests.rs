@@ -293,6 +293,27 @@ fn a_clip_retargeted_onto_its_own_scene_comes_back_unchanged() {
 }
 
 #[test]
+fn a_60_fps_clip_onto_its_own_scene_comes_back_unchanged_at_every_frame() {
+    // Frames between model ticks are answered from the last tick carried by the source's own
+    // motion, so they must come back unchanged too.
+    let s = sample_clip(LayoutKind::ChairDesk, Split::Test, 3).unwrap();
+    let scene = Arc::new(s.scene);
+    let mut cfg = SessionConfig::new(scene.clone(), scene);
+    cfg.height = s.clip.skeleton.height;
+    let at_30: Vec<_> = s.clip.poses.iter().take(300).copied().collect();
+    let frames = rate::resample(&at_30, s.clip.fps, 60.0);
+    cfg.fps = 60.0;
+    let out = retarget_clip(cfg.clone(), &frames, shipped_models(), |_, _| {}).unwrap();
+    assert_eq!(out.len(), frames.len());
+    assert!(out.iter().enumerate().all(|(i, o)| o.index == i as u64));
+    let (mean, worst) = joint_error(&out, &frames, cfg.height);
+    assert!(
+        mean < 0.005 && worst < 0.05,
+        "60 FPS identity error mean {mean} m, worst {worst} m"
+    );
+}
+
+#[test]
 fn a_lower_seat_lowers_the_sitter_and_keeps_the_trunk_lean() {
     use crate::scene::Label;
     use crate::skeleton::{Effector, Joint};

@@ -97,9 +97,48 @@ impl Engine {
         pose: Pose,
     ) -> (Option<Session>, Result<(StepOutput, FrameTimes), ApiError>) {
         let t0 = Instant::now();
+        let ticks = match session.push(&pose) {
+            Ok(n) => n,
+            Err(e) => {
+                let e = super::retarget_error(&e, super::ErrorContext::Stream);
+                return (Some(session), Err(e));
+            }
+        };
+        let mut times = FrameTimes::default();
+        for i in 0..ticks {
+            let (s, r) = self.tick(session, i).await;
+            match (s, r) {
+                (Some(s), Ok(t)) => {
+                    session = s;
+                    times.sensing += t.sensing;
+                    times.inference += t.inference;
+                    times.solve += t.solve;
+                }
+                (s, Err(e)) => return (s, Err(e)),
+                (None, Ok(_)) => return (None, Err(ApiError::internal("session lost"))),
+            }
+        }
+        times.total = t0.elapsed();
+        let answer = session
+            .answer()
+            .map(|out| (out, times))
+            .map_err(|e| super::retarget_error(&e, super::ErrorContext::Stream));
+        (Some(session), answer)
+    }
+
+    /// One model tick of the last pushed frame ([`Session::push`]).
+    async fn tick(
+        &self,
+        mut session: Session,
+        tick: usize,
+    ) -> (Option<Session>, Result<FrameTimes, ApiError>) {
+        let t0 = Instant::now();
         let prepared = self
             .compute(move || {
-                let c = session.prepare(&pose).cloned();
+                let c = match session.tick(tick) {
+                    Some(pose) => session.prepare(&pose).cloned(),
+                    None => Err(crate::retarget::RetargetError::Order),
+                };
                 (session, c)
             })
             .await;
@@ -121,12 +160,12 @@ impl Engine {
         let t2 = Instant::now();
         let finished = self
             .compute(move || {
-                let out = session.finish(&generated);
+                let out = session.finish(&generated).map(drop);
                 (session, out)
             })
             .await;
         match finished {
-            Ok((s, Ok(out))) => {
+            Ok((s, Ok(()))) => {
                 let t3 = Instant::now();
                 let times = FrameTimes {
                     sensing: t1 - t0,
@@ -134,7 +173,7 @@ impl Engine {
                     solve: t3 - t2,
                     total: t3 - t0,
                 };
-                (Some(s), Ok((out, times)))
+                (Some(s), Ok(times))
             }
             Ok((s, Err(e))) => (
                 Some(s),

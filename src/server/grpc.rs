@@ -168,6 +168,8 @@ async fn clip(
         to_client,
     } = open(st, start, "start", id).await?;
     let mut poses = Vec::with_capacity(req.frames.len());
+    // The client's own frames, to answer on its skeleton.
+    let mut client_frames = Vec::new();
     for (i, f) in req.frames.iter().enumerate() {
         let field = format!("frames[{i}]");
         if f.index != i as u64 {
@@ -177,11 +179,21 @@ async fn clip(
             ));
         }
         poses.push(decoder.decode(&f.joints, &field)?);
+        if start.skeleton.is_some() {
+            client_frames.push(decoder.frame().to_vec());
+        }
     }
     let outputs = super::run_clip(st, cfg, poses, super::ErrorContext::GrpcClip).await?;
     let frames = outputs
         .iter()
-        .map(|o| wire::encode_frame(o, &to_client, super::times_of(o)))
+        .enumerate()
+        .map(|(i, o)| {
+            let mut f = wire::encode_frame(o, &to_client, super::times_of(o));
+            if let Some(frame) = client_frames.get(i) {
+                f.rig = decoder.rig_pose_of(&o.global, frame, &to_client);
+            }
+            f
+        })
         .collect();
     Ok(proto::RetargetClipResponse {
         session: Some(started),
@@ -348,6 +360,7 @@ async fn run_stream(
             st.record_frame("grpc", &times);
             let mut encoded = wire::encode_frame(&out, &to_client, times);
             encoded.index = frame.index;
+            encoded.rig = decoder.rig_pose(&out.global, &to_client);
             let msg = proto::RetargetResponse {
                 message: Some(proto::retarget_response::Message::Frame(encoded)),
             };

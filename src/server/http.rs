@@ -357,6 +357,10 @@ pub struct RetargetParams {
     bvh_unit: Option<String>,
     /// BVH up axis: `y` (default) or `z`.
     bvh_up: Option<String>,
+    /// The rig of a BVH answer: `input` (default for a BVH body: the body's own joints,
+    /// hierarchy, OFFSETs and channels, as the `retarget` CLI writes) or `canonical` (the
+    /// 25-joint canonical skeleton; always so for a JSON body).
+    rig: Option<String>,
 }
 
 /// The clip in a request: canonical poses, frame rate and the height it implies (the JSON
@@ -365,6 +369,16 @@ struct ClipIn {
     poses: Vec<Pose>,
     fps: f32,
     height: Option<f32>,
+    /// A BVH body's rig, to answer on.
+    rig: Option<InputRig>,
+}
+
+/// What writing the answer back onto a BVH body's rig needs (`motion::rig`).
+struct InputRig {
+    file: bvh::BvhFile,
+    import: BvhImport,
+    map: crate::skeleton::JointMap,
+    correction: [glam::Quat; crate::skeleton::JOINT_COUNT],
 }
 
 fn bvh_clip(text: &str, p: &RetargetParams) -> Result<ClipIn, ApiError> {
@@ -402,10 +416,17 @@ fn bvh_clip(text: &str, p: &RetargetParams) -> Result<ClipIn, ApiError> {
         .joint_map(&Default::default())
         .map_err(|e| ApiError::invalid("body", e.to_string()))?;
     // As the `retarget` CLI and a gRPC skeleton: measured from the bind pose unless given.
+    let correction = clip.rest_correction(&map);
     Ok(ClipIn {
         poses: clip.to_canonical_poses(&map),
         fps: file.fps(),
         height: super::wire::bvh_height(&file, &import),
+        rig: Some(InputRig {
+            file,
+            import,
+            map,
+            correction,
+        }),
     })
 }
 
@@ -427,6 +448,7 @@ fn json_clip(text: &str) -> Result<ClipIn, ApiError> {
         poses: c.poses,
         fps: c.fps,
         height: Some(c.skeleton.height),
+        rig: None,
     })
 }
 
@@ -456,7 +478,7 @@ const BVH_TYPE: &str = "application/x-bvh";
         content(("application/json"), ("application/x-bvh"), ("text/plain"))
     ),
     responses(
-        (status = 200, description = "The retargeted clip (canonical skeleton), one frame per input frame",
+        (status = 200, description = "The retargeted clip, one frame per input frame: BVH on the body's own rig (`rig=input`, the default for a BVH body) or on the canonical skeleton; JSON on the canonical skeleton",
             content(("application/json"), ("application/x-bvh"))),
         (status = 400, description = "Malformed request (the field names what)", body = Problem, content_type = "application/problem+json"),
         (status = 404, description = "Unknown scene id: upload it again", body = Problem, content_type = "application/problem+json"),
@@ -498,6 +520,22 @@ async fn retarget(
             )
             .with_field("frames"));
         }
+        let on_input_rig = match (p.rig.as_deref(), &clip.rig) {
+            (None | Some("input"), Some(_)) => true,
+            (None | Some("canonical"), _) => false,
+            (Some("input"), None) => {
+                return Err(ApiError::invalid(
+                    "rig",
+                    "'input' needs a BVH body (a JSON clip is on the canonical skeleton)",
+                ));
+            }
+            (Some(o), _) => {
+                return Err(ApiError::invalid(
+                    "rig",
+                    format!("'{o}': expected input or canonical"),
+                ));
+            }
+        };
         let source = st.cache.get(&p.source, "source").await?;
         let target = st.cache.get(&p.target, "target").await?;
         // The query as the gRPC options, so both go through one mapping.
@@ -526,8 +564,29 @@ async fn retarget(
         let skeleton = Skeleton::new(height);
         let mut buf = Vec::new();
         let ctype = if wants_bvh(&headers) {
-            bvh::write_canonical(&skeleton, fps, &poses, &mut buf, bvh::CENTIMETRES_PER_METRE)
-                .map_err(|e| ApiError::internal(format!("writing BVH: {e}")))?;
+            match clip.rig.as_ref().filter(|_| on_input_rig) {
+                Some(r) => {
+                    let globals: Vec<_> = out.iter().map(|o| o.global).collect();
+                    crate::motion::rig::onto_source_rig(
+                        &r.file,
+                        &r.import,
+                        &r.map,
+                        &r.correction,
+                        &globals,
+                        fps,
+                    )
+                    .map_err(|e| ApiError::internal(format!("writing BVH: {e}")))?
+                    .write(&mut buf)
+                }
+                None => bvh::write_canonical(
+                    &skeleton,
+                    fps,
+                    &poses,
+                    &mut buf,
+                    bvh::CENTIMETRES_PER_METRE,
+                ),
+            }
+            .map_err(|e| ApiError::internal(format!("writing BVH: {e}")))?;
             BVH_TYPE
         } else {
             crate::motion::json::write(&skeleton, fps, &poses, &mut buf)

@@ -9,6 +9,7 @@ use super::error::ApiError;
 use super::proto;
 use crate::motion::bvh::{BvhFile, BvhImport};
 use crate::motion::clip::{MotionClip, local_pose};
+use crate::motion::rig_pose::{RigPose, RigPoser};
 use crate::retarget::{
     HEIGHT_RANGE, Method, SessionConfig, SessionOptions, StepOutput, WeightOverrides,
 };
@@ -281,6 +282,9 @@ pub struct FrameDecoder {
     map: JointMap,
     correction: [Quat; JOINT_COUNT],
     scratch: GlobalPose,
+    /// Answers on the client's skeleton, when the start message gave one.
+    poser: Option<RigPoser>,
+    rig_scratch: RigPose,
 }
 
 impl FrameDecoder {
@@ -313,13 +317,40 @@ impl FrameDecoder {
             .joint_map(&overrides)
             .map_err(|e| ApiError::invalid(format!("{field}.joint_names"), e.to_string()))?;
         let correction = clip.rest_correction(&map);
+        let poser = match skeleton {
+            Some(_) => Some(
+                RigPoser::new(&clip, &map, &correction)
+                    .map_err(|e| ApiError::invalid(format!("{field}.parents"), e.to_string()))?,
+            ),
+            None => None,
+        };
         Ok(FrameDecoder {
             to_server,
             clip,
             map,
             correction,
             scratch: GlobalPose::default(),
+            poser,
+            rig_scratch: RigPose::default(),
         })
+    }
+
+    /// The last decoded frame: world transforms of the client's joints, server frame.
+    pub fn frame(&self) -> &[(Vec3, Quat)] {
+        &self.clip.frames[0]
+    }
+
+    /// `global` (a canonical answer, server frame) on the client's skeleton, answering the
+    /// last decoded frame, in the client's coordinates; `None` for a session on the canonical
+    /// skeleton.
+    pub fn rig_pose(
+        &mut self,
+        global: &GlobalPose,
+        to_client: &Conversion,
+    ) -> Option<proto::RigPose> {
+        let poser = self.poser.as_ref()?;
+        poser.pose_into(global, &self.clip.frames[0], &mut self.rig_scratch);
+        Some(encode_rig(poser, &self.rig_scratch, to_client))
     }
 
     pub fn joint_count(&self) -> usize {
@@ -359,6 +390,37 @@ impl FrameDecoder {
         self.clip
             .canonical_frame_into(0, &self.map, &self.correction, &mut self.scratch);
         Ok(local_pose(&self.scratch))
+    }
+
+    /// As [`FrameDecoder::rig_pose`], answering `frame` (an earlier [`FrameDecoder::frame`]).
+    pub fn rig_pose_of(
+        &mut self,
+        global: &GlobalPose,
+        frame: &[(Vec3, Quat)],
+        to_client: &Conversion,
+    ) -> Option<proto::RigPose> {
+        let poser = self.poser.as_ref()?;
+        poser.pose_into(global, frame, &mut self.rig_scratch);
+        Some(encode_rig(poser, &self.rig_scratch, to_client))
+    }
+}
+
+fn encode_rig(poser: &RigPoser, pose: &RigPose, to_client: &Conversion) -> proto::RigPose {
+    proto::RigPose {
+        root_position: Some(v3(to_client.point(pose.root_position(poser)))),
+        local_rotations: pose
+            .local
+            .iter()
+            .map(|&q| quat(to_client.rotation(q)))
+            .collect(),
+        world: pose
+            .world
+            .iter()
+            .map(|&(p, q)| proto::Transform {
+                position: Some(v3(to_client.point(p))),
+                rotation: Some(quat(to_client.rotation(q))),
+            })
+            .collect(),
     }
 }
 
@@ -531,6 +593,7 @@ pub fn encode_frame(out: &StepOutput, c: &Conversion, t: FrameTimes) -> proto::R
         }),
         source_contacts: contacts(&out.source_contacts),
         remapped_contacts: contacts(&out.remapped),
+        rig: None,
         timings: Some(proto::StageTimings {
             sensing_us: micros(t.sensing),
             inference_us: micros(t.inference),
