@@ -330,7 +330,7 @@ impl Pose {
 }
 
 /// World transforms of all joints, the output of forward kinematics.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct GlobalPose {
     pub positions: [Vec3; JOINT_COUNT],
     pub rotations: [Quat; JOINT_COUNT],

@@ -9,8 +9,9 @@
 
 mod common;
 
+use common::rig::{fixture, rig_of, scene_id};
 use common::{Server, models_dir, run_ok};
-use glam::{Quat, Vec3};
+use glam::Vec3;
 use interfacerays::motion::bvh::{self, BvhImport};
 use interfacerays::motion::clip::MotionClip;
 use interfacerays::server::proto;
@@ -27,34 +28,6 @@ const TOLERANCE: f32 = 1e-4;
 const RIG_TOLERANCE: f32 = 1e-4;
 
 type World = Vec<[Vec3; JOINT_COUNT]>;
-
-/// The first `n` frames of a BVH file (the text after `Frame Time:` is one line per frame).
-fn truncate_bvh(text: &str, n: usize) -> String {
-    let mut out = String::new();
-    let mut motion = None;
-    for line in text.lines() {
-        match motion {
-            None => {
-                if line.trim_start().starts_with("Frames:") {
-                    out.push_str(&format!("Frames: {n}\n"));
-                    continue;
-                }
-                if line.trim_start().starts_with("Frame Time:") {
-                    motion = Some(0);
-                }
-                out.push_str(line);
-                out.push('\n');
-            }
-            Some(k) if k < n && !line.trim().is_empty() => {
-                out.push_str(line);
-                out.push('\n');
-                motion = Some(k + 1);
-            }
-            Some(_) => {}
-        }
-    }
-    out
-}
 
 /// World joint positions of a motion JSON clip (forward kinematics on its own skeleton).
 fn world_of_json(text: &str) -> World {
@@ -95,75 +68,6 @@ fn worst(a: &World, b: &World) -> (f32, usize, usize) {
     w
 }
 
-fn transform(p: Vec3, q: Quat) -> proto::Transform {
-    proto::Transform {
-        position: Some(proto::Vec3 {
-            x: p.x,
-            y: p.y,
-            z: p.z,
-        }),
-        rotation: Some(proto::Quat {
-            x: q.x,
-            y: q.y,
-            z: q.z,
-            w: q.w,
-        }),
-    }
-}
-
-/// The BVH rig as a gRPC client sends it: its joints, then one leaf joint per End Site.
-struct Rig {
-    skeleton: proto::Skeleton,
-    frames: Vec<Vec<proto::Transform>>,
-    fps: f32,
-}
-
-fn rig_of(file: &bvh::BvhFile) -> Rig {
-    let import = BvhImport::CENTIMETRES;
-    let clip = MotionClip::from_bvh(file, &import);
-    // End Sites: (parent joint, offset in metres in the parent's frame).
-    let ends: Vec<(usize, Vec3)> = file
-        .joints
-        .iter()
-        .enumerate()
-        .filter_map(|(i, j)| j.end_site.map(|e| (i, e * import.scale)))
-        .collect();
-    let with_ends = |pose: &[(Vec3, Quat)]| -> Vec<proto::Transform> {
-        let mut out: Vec<_> = pose.iter().map(|&(p, q)| transform(p, q)).collect();
-        for &(i, e) in &ends {
-            let (p, q) = pose[i];
-            out.push(transform(p + q * e, q));
-        }
-        out
-    };
-    let mut names = clip.joint_names.clone();
-    let mut parents: Vec<i32> = clip
-        .parents
-        .iter()
-        .map(|p| p.map_or(-1, |p| p as i32))
-        .collect();
-    for &(i, _) in &ends {
-        names.push(format!("{}.end_site", clip.joint_names[i]));
-        parents.push(i as i32);
-    }
-    Rig {
-        skeleton: proto::Skeleton {
-            joint_names: names,
-            parents,
-            bind: with_ends(&clip.bind),
-            joint_map: Default::default(),
-        },
-        frames: clip.frames.iter().map(|f| with_ends(f)).collect(),
-        fps: clip.fps,
-    }
-}
-
-fn scene_id(id: &str) -> Option<proto::SceneRef> {
-    Some(proto::SceneRef {
-        scene: Some(proto::scene_ref::Scene::Id(id.to_string())),
-    })
-}
-
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn every_interface_retargets_a_bvh_clip_to_the_same_poses() {
     parity(None).await;
@@ -179,31 +83,8 @@ async fn every_interface_retargets_a_60_fps_clip_to_the_same_poses() {
 async fn parity(frame_time: Option<f64>) {
     let dir = tempfile::tempdir().unwrap();
     let p = |n: &str| dir.path().join(n).display().to_string();
-    run_ok(&[
-        "synth-clip",
-        "--kind",
-        "chair",
-        "--seed",
-        "2",
-        "--out",
-        &p("full.bvh"),
-        "--glb",
-        &p("source.glb"),
-    ]);
-    run_ok(&[
-        "synth-clip",
-        "--kind",
-        "chair",
-        "--seed",
-        "5",
-        "--test-split",
-        "--out",
-        &p("other.bvh"),
-        "--glb",
-        &p("target.glb"),
-    ]);
-    let full = std::fs::read_to_string(p("full.bvh")).unwrap();
-    let mut text = truncate_bvh(&full, FRAMES);
+    let fx = fixture(dir.path(), FRAMES);
+    let mut text = fx.bvh.clone();
     if let Some(t) = frame_time {
         text = text
             .lines()
@@ -223,8 +104,7 @@ async fn parity(frame_time: Option<f64>) {
             file.fps()
         );
     }
-    let source_glb = std::fs::read(p("source.glb")).unwrap();
-    let target_glb = std::fs::read(p("target.glb")).unwrap();
+    let (source_glb, target_glb) = (fx.source_glb, fx.target_glb);
 
     // The CLI: the reference.
     run_ok(&[
@@ -313,6 +193,7 @@ async fn parity(frame_time: Option<f64>) {
         fps: rig.fps,
         options: None,
         api_key: String::new(),
+        resume_token: String::new(),
     };
 
     // The gRPC stream.

@@ -143,6 +143,7 @@ fn start_msg(source: &str, target: &str, fps: f32, height: f32) -> proto::Retarg
                     ..Default::default()
                 }),
                 api_key: String::new(),
+                resume_token: String::new(),
             },
         )),
     }

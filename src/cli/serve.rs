@@ -166,6 +166,17 @@ pub struct Args {
     /// received frame is answered first).
     #[arg(long, env = "IR_DRAIN_GRACE", default_value = "20s", value_parser = parse_duration)]
     pub drain_grace: Duration,
+    /// Send a resume token (RetargetedFrame.resume_token) every this many frames of a stream,
+    /// so a client can continue on a new connection where it left off; 0: never.
+    #[arg(long, env = "IR_RESUME_EVERY", default_value_t = 30)]
+    pub resume_every: u64,
+    /// Secret that signs resume tokens. Give every replica the same one so a stream resumes
+    /// on any of them; unset: a random secret, tokens only resume on this process.
+    #[arg(long, env = "IR_RESUME_SECRET", hide_env_values = true)]
+    pub resume_secret: Option<String>,
+    /// Resume tokens older than this are refused.
+    #[arg(long, env = "IR_RESUME_MAX_AGE", default_value = "1h", value_parser = parse_duration)]
+    pub resume_max_age: Duration,
 }
 
 /// `parse_duration`, with `us` (microseconds) too.
@@ -220,6 +231,9 @@ impl Args {
             keepalive_timeout: d.keepalive_timeout,
             drain_grace: self.drain_grace,
             retry_after: d.retry_after,
+            resume_every: self.resume_every,
+            resume_secret: self.resume_secret.clone().filter(|s| !s.is_empty()),
+            resume_max_age: self.resume_max_age,
         })
     }
 }

@@ -26,7 +26,7 @@ pub const STEP_FRAMES: u32 = 5;
 /// ground" threshold of FS.
 pub const STEP_CLEARANCE: f32 = 0.06;
 
-#[derive(Clone, Copy, Debug, Default)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 struct Foot {
     /// The pinned toe position (world); `None` while free.
     pin: Option<Vec3>,
@@ -39,7 +39,7 @@ struct Foot {
 }
 
 /// Per-session state of both feet.
-#[derive(Clone, Debug, Default)]
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct FootLock {
     feet: [Foot; 2],
 }

@@ -16,8 +16,8 @@ pub use options::{
     check_height, default_weights,
 };
 pub use session::{
-    ENGAGE_FRAMES, ENGAGED_HAND_FACTOR, REGULARIZER, Session, SessionConfig, StageTimings,
-    StepOutput,
+    ENGAGE_FRAMES, ENGAGED_HAND_FACTOR, REGULARIZER, Session, SessionConfig, SessionState,
+    StageTimings, StepOutput,
 };
 
 use crate::infer::{Generator, InferError};

@@ -17,7 +17,7 @@ use crate::skeleton::{JOINT_COUNT, Pose, Skeleton};
 const SAME_INSTANT: f64 = 1e-6;
 
 /// The model ticks a client's frames at `fps` call for, and the answers they get.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct Clock {
     fps: f64,
     /// Client frames seen.

@@ -101,7 +101,7 @@ impl SessionConfig {
 }
 
 /// Wall time of each stage of one frame.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Copy, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct StageTimings {
     pub sensing: Duration,
     pub inference: Duration,
@@ -109,7 +109,7 @@ pub struct StageTimings {
 }
 
 /// One answered frame.
-#[derive(Clone, Debug)]
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
 pub struct StepOutput {
     pub index: u64,
     /// The optimised whole-body pose q (hips translation + local rotations), world space.
@@ -178,6 +178,34 @@ pub struct Session {
     ticks: Vec<Pose>,
 }
 
+/// What a session carries from one frame to the next: its history, not its setup or buffers.
+/// [`Session::state`] takes it between frames; [`Session::restore`] puts it into a new session
+/// of the same [`SessionConfig`], which then answers the next frames as the old one would.
+#[derive(Clone, Debug, serde::Serialize, serde::Deserialize)]
+pub struct SessionState {
+    frames: u64,
+    /// Position of the latent sampler in its stream (`None`: z = 0).
+    rng_word_pos: Option<u128>,
+    prev_root: Option<Root>,
+    prev_key: Option<KeyPose>,
+    velocities: [RootVelocity; VELOCITY_HISTORY],
+    prev_pose: Option<Pose>,
+    hand_frames: [u32; 2],
+    base_shift: Vec3,
+    hand_shift: [Vec3; 2],
+    reach_shift: Vec3,
+    feet: FootLock,
+    fidelity: Option<Fidelity>,
+    clock: Clock,
+}
+
+impl SessionState {
+    /// Client frames answered so far: the index of the next one.
+    pub fn frames(&self) -> u64 {
+        self.clock.frames()
+    }
+}
+
 #[derive(Clone, Copy)]
 struct Pending {
     root: Root,
@@ -195,7 +223,7 @@ struct Pending {
 
 /// One share per key-joint group: base (hips and thighs), spine (Spine2, head), arms and feet
 /// (left, right).
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 struct Fidelity {
     base: f32,
     spine: f32,
@@ -378,13 +406,58 @@ impl Session {
         &self.skeleton
     }
 
+    /// Model ticks run so far.
     pub fn frames_done(&self) -> u64 {
         self.frames
+    }
+
+    /// Client frames taken so far ([`Session::push`]): the index of the next one.
+    pub fn frames_pushed(&self) -> u64 {
+        self.clock.frames()
     }
 
     /// The condition of the prepared frame (after [`Session::prepare`]).
     pub fn condition(&self) -> &Condition {
         &self.condition
+    }
+
+    /// The history to resume this session from, between frames.
+    pub fn state(&self) -> SessionState {
+        SessionState {
+            frames: self.frames,
+            rng_word_pos: self.rng.as_ref().map(|r| r.get_word_pos()),
+            prev_root: self.prev_root,
+            prev_key: self.prev_key,
+            velocities: self.velocities,
+            prev_pose: self.prev_pose,
+            hand_frames: self.hand_frames,
+            base_shift: self.base_shift,
+            hand_shift: self.hand_shift,
+            reach_shift: self.reach_shift,
+            feet: self.feet.clone(),
+            fidelity: self.fidelity,
+            clock: self.clock.clone(),
+        }
+    }
+
+    /// Continue from `state` (taken from a session of the same configuration).
+    pub fn restore(&mut self, state: SessionState) {
+        if let (Some(rng), Some(pos)) = (self.rng.as_mut(), state.rng_word_pos) {
+            rng.set_word_pos(pos);
+        }
+        self.frames = state.frames;
+        self.prev_root = state.prev_root;
+        self.prev_key = state.prev_key;
+        self.velocities = state.velocities;
+        self.prev_pose = state.prev_pose;
+        self.hand_frames = state.hand_frames;
+        self.base_shift = state.base_shift;
+        self.hand_shift = state.hand_shift;
+        self.reach_shift = state.reach_shift;
+        self.feet = state.feet;
+        self.fidelity = state.fidelity;
+        self.clock = state.clock;
+        self.pending = None;
     }
 
     /// Takes the client's next frame (at `cfg.fps`) and returns how many model ticks it calls

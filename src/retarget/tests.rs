@@ -314,6 +314,43 @@ fn a_60_fps_clip_onto_its_own_scene_comes_back_unchanged_at_every_frame() {
 }
 
 #[test]
+fn a_session_resumed_from_its_state_answers_as_the_original() {
+    // Sampled latents, foot lock and a 60 FPS clock: all the history a session carries.
+    let s = sample_clip(LayoutKind::ChairDesk, Split::Test, 3).unwrap();
+    let scene = Arc::new(s.scene);
+    let mut cfg = SessionConfig::new(scene.clone(), scene);
+    cfg.height = s.clip.skeleton.height;
+    cfg.seed = Some(9);
+    cfg.fps = 60.0;
+    let at_30: Vec<_> = s.clip.poses.iter().take(120).copied().collect();
+    let frames = rate::resample(&at_30, s.clip.fps, 60.0);
+    let m = shipped_models();
+    let mut whole = Session::new(cfg.clone(), m.info()).unwrap();
+    let mut first = Session::new(cfg.clone(), m.info()).unwrap();
+    let cut = 101; // between two model ticks at 60 FPS
+    let mut state = None;
+    for (i, f) in frames.iter().enumerate() {
+        let want = whole.step(f, m).unwrap();
+        if i < cut {
+            first.step(f, m).unwrap();
+            continue;
+        }
+        // Through JSON, as a resume token carries it.
+        let taken = state.get_or_insert_with(|| {
+            let text = serde_json::to_string(&first.state()).unwrap();
+            let state: SessionState = serde_json::from_str(&text).unwrap();
+            assert_eq!(state.frames(), cut as u64);
+            let mut resumed = Session::new(cfg.clone(), m.info()).unwrap();
+            resumed.restore(state);
+            resumed
+        });
+        let got = taken.step(f, m).unwrap();
+        assert_eq!(got.index, want.index);
+        assert_eq!(got.pose, want.pose, "frame {i}");
+    }
+}
+
+#[test]
 fn a_lower_seat_lowers_the_sitter_and_keeps_the_trunk_lean() {
     use crate::scene::Label;
     use crate::skeleton::{Effector, Joint};

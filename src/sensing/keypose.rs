@@ -9,7 +9,7 @@ pub const KEY_JOINT_COUNT: usize = KEY_JOINTS.len();
 pub const KEY_POSE_LEN: usize = KEY_JOINT_COUNT * FRAME_DIM;
 
 /// p^key: the key joints' frames expressed in a root frame R.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct KeyPose {
     pub joints: [JointFrame; KEY_JOINT_COUNT],
 }

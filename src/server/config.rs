@@ -59,6 +59,12 @@ pub struct ServerConfig {
     pub drain_grace: Duration,
     /// Retry-After sent with load-shedding refusals.
     pub retry_after: Duration,
+    /// A resume token every this many stream frames; 0: none.
+    pub resume_every: u64,
+    /// Signs resume tokens; `None`: a random per-process secret.
+    pub resume_secret: Option<String>,
+    /// Oldest resume token accepted.
+    pub resume_max_age: Duration,
 }
 
 impl Default for ServerConfig {
@@ -85,6 +91,9 @@ impl Default for ServerConfig {
             keepalive_timeout: Duration::from_secs(10),
             drain_grace: Duration::from_secs(20),
             retry_after: Duration::from_secs(1),
+            resume_every: 30,
+            resume_secret: None,
+            resume_max_age: Duration::from_secs(3600),
         }
     }
 }

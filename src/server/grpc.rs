@@ -75,6 +75,7 @@ pub async fn open(
                 .iter()
                 .map(|s| s.to_string())
                 .collect(),
+            next_index: 0,
         },
         to_client: coords.from_server(),
     })
@@ -263,13 +264,25 @@ async fn run_stream(
         let Opened {
             cfg,
             mut decoder,
-            started,
+            mut started,
             to_client,
         } = opened;
-        let session = match Session::new(cfg, st.engine.info()) {
+        let setup = super::resume::fingerprint(&cfg, &decoder);
+        let mut session = match Session::new(cfg, st.engine.info()) {
             Ok(s) => s,
             Err(e) => return End::Error(super::retarget_error(&e, super::ErrorContext::Stream)),
         };
+        if !start.resume_token.is_empty() {
+            match st
+                .tokens
+                .redeem(&start.resume_token, &setup, "start.resume_token")
+            {
+                Ok(state) => session.restore(state),
+                Err(e) => return End::Error(e),
+            }
+        }
+        started.next_index = session.frames_pushed();
+        let mut expected = started.next_index;
         tracing::info!(
             source = %started.source_scene_id,
             target = %started.target_scene_id,
@@ -282,7 +295,6 @@ async fn run_stream(
             return End::ClientGone;
         }
         let mut session = Some(session);
-        let mut expected: u64 = 0;
         loop {
             let next = tokio::select! {
                 biased;
@@ -361,6 +373,13 @@ async fn run_stream(
             let mut encoded = wire::encode_frame(&out, &to_client, times);
             encoded.index = frame.index;
             encoded.rig = decoder.rig_pose(&out.global, &to_client);
+            let every = st.cfg.resume_every;
+            if let Some(s) = session
+                .as_ref()
+                .filter(|_| every > 0 && (expected + 1).is_multiple_of(every))
+            {
+                encoded.resume_token = st.tokens.issue(&setup, s.state());
+            }
             let msg = proto::RetargetResponse {
                 message: Some(proto::retarget_response::Message::Frame(encoded)),
             };

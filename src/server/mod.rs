@@ -23,6 +23,7 @@ pub mod http;
 pub mod layers;
 pub mod metrics;
 pub mod proto;
+pub mod resume;
 pub mod wire;
 
 use crate::infer::Generator;
@@ -73,6 +74,7 @@ pub struct AppState {
     pub metrics: Arc<Metrics>,
     pub engine: Engine,
     pub drain: Drain,
+    pub tokens: resume::Tokens,
     sessions: Arc<Semaphore>,
     started: Instant,
 }
@@ -111,7 +113,12 @@ impl AppState {
             cfg.retry_after,
             metrics.clone(),
         );
+        let tokens = resume::Tokens::new(
+            cfg.resume_secret.as_deref().map(str::as_bytes),
+            cfg.resume_max_age,
+        );
         AppState {
+            tokens,
             sessions: Arc::new(Semaphore::new(cfg.max_sessions.max(1))),
             cfg,
             cache,

@@ -335,6 +335,15 @@ impl FrameDecoder {
         })
     }
 
+    /// What the decoded poses depend on (coordinate system, the client's joints, the
+    /// mapping), for [`super::resume::fingerprint`].
+    pub fn setup(&self) -> String {
+        format!(
+            "{:?}|{:?}|{:?}|{:?}|{:?}",
+            self.to_server, self.clip.joint_names, self.clip.parents, self.clip.bind, self.map
+        )
+    }
+
     /// The last decoded frame: world transforms of the client's joints, server frame.
     pub fn frame(&self) -> &[(Vec3, Quat)] {
         &self.clip.frames[0]
@@ -594,6 +603,7 @@ pub fn encode_frame(out: &StepOutput, c: &Conversion, t: FrameTimes) -> proto::R
         source_contacts: contacts(&out.source_contacts),
         remapped_contacts: contacts(&out.remapped),
         rig: None,
+        resume_token: String::new(),
         timings: Some(proto::StageTimings {
             sensing_us: micros(t.sensing),
             inference_us: micros(t.inference),

@@ -97,7 +97,7 @@ impl Targets<'_> {
     }
 }
 
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
 pub struct SolveReport {
     pub iterations: usize,
     pub initial_cost: f64,

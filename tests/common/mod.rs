@@ -2,6 +2,8 @@
 //! and a `serve` process on loopback ports.
 #![allow(dead_code)] // each test binary uses its own subset
 
+pub mod rig;
+
 use interfacerays::server::proto::retargeter_client::RetargeterClient;
 use std::io::{BufRead, BufReader};
 use std::path::{Path, PathBuf};

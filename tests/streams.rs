@@ -1,0 +1,225 @@
+//! Streams that outlive their connection: a session resumed on a new stream from a resume
+//! token answers exactly as the uninterrupted one, stale and forged tokens are refused, and a
+//! stream lives on past the server's connection age (time-scaled: seconds for minutes).
+
+mod common;
+
+use common::Server;
+use common::rig::{Rig, fixture, rig_of, scene_id};
+use interfacerays::motion::bvh;
+use interfacerays::server::proto::{self, retargeter_client::RetargeterClient};
+use std::time::{Duration, Instant};
+use tokio::sync::mpsc;
+use tokio_stream::wrappers::ReceiverStream;
+use tonic::transport::Channel;
+
+const FRAMES: usize = 60;
+/// A token every this many frames (the server's --resume-every for these tests).
+const EVERY: u64 = 7;
+
+async fn put(c: &mut RetargeterClient<Channel>, glb: &[u8]) -> String {
+    c.put_scene(proto::PutSceneRequest {
+        scene: Some(proto::SceneUpload {
+            content: Some(proto::scene_upload::Content::File(proto::SceneFile {
+                data: glb.to_vec().into(),
+                ..Default::default()
+            })),
+            coordinate_system: 0,
+        }),
+    })
+    .await
+    .unwrap()
+    .into_inner()
+    .id
+}
+
+/// Opens a stream with `start`, sends `frames` (by index), reads every answer.
+async fn stream(
+    c: &mut RetargeterClient<Channel>,
+    start: &proto::RetargetStart,
+    rig: &Rig,
+    frames: std::ops::Range<usize>,
+) -> Result<(proto::SessionStarted, Vec<proto::RetargetedFrame>), tonic::Status> {
+    let (tx, rx) = mpsc::channel(FRAMES + 1);
+    let msg = proto::retarget_request::Message::Start(start.clone());
+    tx.send(proto::RetargetRequest { message: Some(msg) })
+        .await
+        .unwrap();
+    for i in frames {
+        let f = proto::SourceFrame {
+            index: i as u64,
+            joints: rig.frames[i].clone(),
+        };
+        let msg = proto::retarget_request::Message::Frame(f);
+        tx.send(proto::RetargetRequest { message: Some(msg) })
+            .await
+            .unwrap();
+    }
+    drop(tx);
+    let mut rx = c.retarget(ReceiverStream::new(rx)).await?.into_inner();
+    let mut started = None;
+    let mut answers = Vec::new();
+    while let Some(m) = rx.message().await? {
+        match m.message {
+            Some(proto::retarget_response::Message::Started(s)) => started = Some(s),
+            Some(proto::retarget_response::Message::Frame(f)) => answers.push(f),
+            None => {}
+        }
+    }
+    Ok((started.expect("a started message"), answers))
+}
+
+fn hips(f: &proto::RetargetedFrame) -> [f32; 3] {
+    let h = f.hips.as_ref().unwrap();
+    [h.x, h.y, h.z]
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_resumed_stream_answers_as_if_it_had_never_been_cut() {
+    let dir = tempfile::tempdir().unwrap();
+    let fx = fixture(dir.path(), FRAMES);
+    let file = bvh::parse("clip.bvh", &fx.bvh).unwrap();
+    let rig = rig_of(&file);
+    let every = EVERY.to_string();
+    let server = Server::start(&["--resume-every", &every]);
+    let mut c = server.client().await;
+    let source = put(&mut c, &fx.source_glb).await;
+    let target = put(&mut c, &fx.target_glb).await;
+    let start = proto::RetargetStart {
+        source: scene_id(&source),
+        target: scene_id(&target),
+        skeleton: Some(rig.skeleton.clone()),
+        coordinate_system: proto::CoordinateSystem::Gltf as i32,
+        // 60 FPS: the token also carries the rate conversion between model ticks.
+        fps: 60.0,
+        ..Default::default()
+    };
+
+    let (_, whole) = stream(&mut c, &start, &rig, 0..FRAMES).await.unwrap();
+    assert_eq!(whole.len(), FRAMES);
+    for (i, f) in whole.iter().enumerate() {
+        let want = (i as u64 + 1).is_multiple_of(EVERY);
+        assert_eq!(!f.resume_token.is_empty(), want, "token on frame {i}");
+    }
+
+    // The first stream goes away after frame 40; its latest token is frame 34's.
+    let (_, cut) = stream(&mut c, &start, &rig, 0..41).await.unwrap();
+    let token = cut
+        .iter()
+        .rev()
+        .find(|f| !f.resume_token.is_empty())
+        .unwrap();
+    assert_eq!(token.index, 34);
+    eprintln!("resume token: {} bytes", token.resume_token.len());
+    assert!(
+        token.resume_token.len() < 32 << 10,
+        "a token of {} bytes",
+        token.resume_token.len()
+    );
+    let resumed_start = proto::RetargetStart {
+        resume_token: token.resume_token.clone(),
+        ..start.clone()
+    };
+    let (started, rest) = stream(&mut c, &resumed_start, &rig, 35..FRAMES)
+        .await
+        .unwrap();
+    assert_eq!(started.next_index, 35);
+    assert_eq!(rest.len(), FRAMES - 35);
+    for (f, want) in rest.iter().zip(&whole[35..]) {
+        assert_eq!(f.index, want.index);
+        assert_eq!(hips(f), hips(want), "frame {}", f.index);
+        assert_eq!(f.local_rotations, want.local_rotations, "frame {}", f.index);
+        assert_eq!(f.rig, want.rig, "frame {}", f.index);
+    }
+
+    // Stale: the same token for a session onto another scene.
+    let stale = proto::RetargetStart {
+        target: scene_id(&source),
+        ..resumed_start.clone()
+    };
+    let e = stream(&mut c, &stale, &rig, 35..36).await.unwrap_err();
+    assert_eq!(e.code(), tonic::Code::FailedPrecondition, "{e:?}");
+    assert!(
+        e.message().contains("start.resume_token"),
+        "{}",
+        e.message()
+    );
+    // Forged: one character of the payload changed.
+    let mut forged = token.resume_token.clone().into_bytes();
+    forged[10] = if forged[10] == b'A' { b'B' } else { b'A' };
+    let forged = proto::RetargetStart {
+        resume_token: String::from_utf8(forged).unwrap(),
+        ..resumed_start.clone()
+    };
+    let e = stream(&mut c, &forged, &rig, 35..36).await.unwrap_err();
+    assert_eq!(e.code(), tonic::Code::InvalidArgument, "{e:?}");
+    // A resumed stream that starts at the wrong frame is told the index it expects.
+    let e = stream(&mut c, &resumed_start, &rig, 0..1)
+        .await
+        .unwrap_err();
+    assert_eq!(e.code(), tonic::Code::InvalidArgument, "{e:?}");
+    assert!(e.message().contains("expected 35"), "{}", e.message());
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_stream_outlives_the_connection_age() {
+    // Time-scaled: a 1 s connection age stands for the default 10 min, so a 4 s stream is a
+    // stream four ages long (40 min at the defaults). Paced at 30 FPS as an engine sends.
+    let dir = tempfile::tempdir().unwrap();
+    let fx = fixture(dir.path(), 120);
+    let rig = rig_of(&bvh::parse("clip.bvh", &fx.bvh).unwrap());
+    let server = Server::start(&["--max-connection-age", "1s"]);
+    let mut c = server.client().await;
+    let source = put(&mut c, &fx.source_glb).await;
+    let target = put(&mut c, &fx.target_glb).await;
+    let start = proto::RetargetStart {
+        source: scene_id(&source),
+        target: scene_id(&target),
+        skeleton: Some(rig.skeleton.clone()),
+        fps: 30.0,
+        ..Default::default()
+    };
+    let (tx, rx) = mpsc::channel(4);
+    let msg = proto::retarget_request::Message::Start(start);
+    tx.send(proto::RetargetRequest { message: Some(msg) })
+        .await
+        .unwrap();
+    let frames = rig.frames.clone();
+    let began = Instant::now();
+    tokio::spawn(async move {
+        for (i, joints) in frames.into_iter().enumerate() {
+            let due = began + Duration::from_secs_f64(i as f64 / 30.0);
+            tokio::time::sleep_until(due.into()).await;
+            let f = proto::SourceFrame {
+                index: i as u64,
+                joints,
+            };
+            let msg = proto::retarget_request::Message::Frame(f);
+            if tx
+                .send(proto::RetargetRequest { message: Some(msg) })
+                .await
+                .is_err()
+            {
+                return;
+            }
+        }
+    });
+    let mut rx = c
+        .retarget(ReceiverStream::new(rx))
+        .await
+        .unwrap()
+        .into_inner();
+    let mut answered = 0u64;
+    while let Some(m) = rx.message().await.expect("the stream ends OK") {
+        if let Some(proto::retarget_response::Message::Frame(f)) = m.message {
+            assert_eq!(f.index, answered);
+            answered += 1;
+        }
+    }
+    assert_eq!(answered, 120);
+    assert!(
+        began.elapsed() > Duration::from_secs(3),
+        "{:?}",
+        began.elapsed()
+    );
+}
