@@ -159,6 +159,11 @@ paths:
       responses:
         '200':
           description: 'The retargeted clip, one frame per input frame: BVH on the body''s own rig (`rig=input`, the default for a BVH body) or on the canonical skeleton; JSON on the canonical skeleton'
+          headers:
+            Warning:
+              schema:
+                type: string
+              description: What to check in the result, as `199 interfacerays "text"` (e.g. seated frames with no seat under them in the source scene); the text of the CLI's warning and of RetargetClipResponse.warnings
           content:
             application/json: {}
             application/x-bvh: {}

@@ -332,3 +332,95 @@ async fn parity(frame_time: Option<f64>) {
         );
     }
 }
+
+/// A floor with nothing to sit on, as OBJ.
+const FLOOR_OBJ: &str = "o floor\nv -5 0 -5\nv 5 0 -5\nv 5 0 5\nv -5 0 5\nf 1 3 2\nf 1 4 3\n";
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_sitter_without_a_seat_gets_the_same_warning_on_every_interface() {
+    let dir = tempfile::tempdir().unwrap();
+    let p = |n: &str| dir.path().join(n).display().to_string();
+    // Long enough to be seated for a while.
+    let fx = fixture(dir.path(), 240);
+    std::fs::write(p("clip.bvh"), &fx.bvh).unwrap();
+    std::fs::write(p("floor.obj"), FLOOR_OBJ).unwrap();
+    std::fs::write(p("target.glb"), &fx.target_glb).unwrap();
+    let out = std::process::Command::new(common::bin())
+        .args([
+            "retarget",
+            "--source-clip",
+            &p("clip.bvh"),
+            "--source-scene",
+        ])
+        .args([&p("floor.obj"), "--target-scene", &p("target.glb")])
+        .args(["--out", &p("out.bvh"), "--quiet", "--models"])
+        .arg(models_dir())
+        .output()
+        .unwrap();
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    let cli = stderr
+        .lines()
+        .find_map(|l| l.strip_prefix("warning: "))
+        .expect("the CLI warns")
+        .to_string();
+    assert!(cli.contains("no surface under it"), "{cli}");
+
+    let server = Server::start(&[]);
+    let mut c = server.client().await;
+    let mut put = async |bytes: &[u8]| {
+        let file = proto::SceneFile {
+            data: bytes.to_vec().into(),
+            ..Default::default()
+        };
+        let scene = proto::SceneUpload {
+            content: Some(proto::scene_upload::Content::File(file)),
+            coordinate_system: 0,
+        };
+        let r = c.put_scene(proto::PutSceneRequest { scene: Some(scene) });
+        r.await.unwrap().into_inner().id
+    };
+    let source = put(FLOOR_OBJ.as_bytes()).await;
+    let target = put(&fx.target_glb).await;
+    let r = reqwest::Client::new()
+        .post(format!(
+            "{}/v1/retarget?source={source}&target={target}",
+            server.http
+        ))
+        .header("content-type", "application/x-bvh")
+        .body(fx.bvh.clone())
+        .send()
+        .await
+        .unwrap();
+    assert_eq!(r.status(), 200);
+    let header = r.headers()["warning"].to_str().unwrap().to_string();
+    assert_eq!(header, format!("199 interfacerays \"{cli}\""));
+
+    let rig = rig_of(&bvh::parse("clip.bvh", &fx.bvh).unwrap());
+    let start = proto::RetargetStart {
+        source: scene_id(&source),
+        target: scene_id(&target),
+        skeleton: Some(rig.skeleton.clone()),
+        fps: rig.fps,
+        ..Default::default()
+    };
+    let frames = rig.frames.iter().enumerate();
+    let clip = c
+        .retarget_clip(proto::RetargetClipRequest {
+            start: Some(start),
+            frames: frames
+                .map(|(i, j)| proto::SourceFrame {
+                    index: i as u64,
+                    joints: j.clone(),
+                })
+                .collect(),
+        })
+        .await
+        .unwrap()
+        .into_inner();
+    assert_eq!(clip.warnings, vec![cli]);
+}

@@ -258,11 +258,8 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         inf / n,
         sol / n
     );
-    if let Some(first) = unseated.first() {
-        eprintln!(
-            "warning: {} frames (first: frame {first}) sit as low as a seated pelvis but the source scene has no surface under it; they follow the source without seat adaptation (is the seat missing from --source-scene?)",
-            unseated.len()
-        );
+    if let Some(w) = crate::retarget::seat_warning(&unseated) {
+        eprintln!("warning: {w}");
     }
     Ok(())
 }

@@ -99,6 +99,17 @@ pub fn missing_surfaces(cfg: &SessionConfig, poses: &[Pose]) -> Vec<Label> {
 /// look seated (a standing or walking pelvis stays above 90 %; a sitter's is near 60 %).
 pub const SEATED_HIPS_SHARE: f32 = 0.75;
 
+/// The warning every interface gives for [`seated_without_seat`] frames (`None`: none).
+pub fn seat_warning(unseated: &[usize]) -> Option<String> {
+    let first = unseated.first()?;
+    Some(format!(
+        "{} frames (first: frame {first}) sit as low as a seated pelvis but the source scene has \
+         no surface under it; they follow the source without seat adaptation (is the seat \
+         missing from the source scene?)",
+        unseated.len()
+    ))
+}
+
 /// Frames whose pelvis is as low as a sitter's while the source scene has nothing under it to sit
 /// on (no contact, no furniture straight below within the hips' height): the scene probably lacks
 /// the seat the motion was performed on. They still retarget, following the source; callers

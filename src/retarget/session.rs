@@ -733,6 +733,9 @@ impl Session {
                 shift_foot(&self.skeleton, &mut pose, &mut global, leg, shift);
             }
         }
+        if faithful {
+            ground_generated_feet(&self.skeleton, &p, keep, &mut pose, &mut global);
+        }
         if self.cfg.foot_lock {
             self.feet
                 .apply(&self.skeleton, &mut pose, &mut global, MODEL_FPS, keep);
@@ -851,6 +854,33 @@ impl Session {
         let mut res = res?;
         res.timings.inference = inference;
         Ok(res)
+    }
+}
+
+/// Faithful: a generated foot (not `kept`) whose source foot stands on the ground stands at the
+/// source toe's height. The generator's feet hover or sink a few centimetres, which loses the
+/// ground contact the target keeps (the floor is in every scene); where it steps stays its own.
+fn ground_generated_feet(
+    skeleton: &Skeleton,
+    p: &Pending,
+    kept: [bool; 2],
+    pose: &mut Pose,
+    global: &mut GlobalPose,
+) {
+    for (leg, kept) in Leg::BOTH.into_iter().zip(kept) {
+        let foot = match leg {
+            Leg::Left => Effector::LeftFoot,
+            Leg::Right => Effector::RightFoot,
+        };
+        let grounded = |c: &ContactLabels| c.touches(foot) == Some(Label::Ground);
+        if kept || !grounded(&p.source_contacts) || !grounded(&p.remapped) {
+            continue;
+        }
+        let want = p.source_key[key_slot(leg.toe())].position.y;
+        let dy = want - global.position(leg.toe()).y;
+        if dy.abs() > 1e-6 {
+            shift_foot(skeleton, pose, global, leg, Vec3::new(0.0, dy, 0.0));
+        }
     }
 }
 

@@ -184,6 +184,8 @@ async fn clip(
             client_frames.push(decoder.frame().to_vec());
         }
     }
+    let warnings =
+        crate::retarget::seat_warning(&crate::retarget::seated_without_seat(&cfg, &poses));
     let outputs = super::run_clip(st, cfg, poses, super::ErrorContext::GrpcClip).await?;
     let frames = outputs
         .iter()
@@ -199,6 +201,7 @@ async fn clip(
     Ok(proto::RetargetClipResponse {
         session: Some(started),
         frames,
+        warnings: warnings.into_iter().collect(),
     })
 }
 

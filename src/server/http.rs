@@ -479,7 +479,8 @@ const BVH_TYPE: &str = "application/x-bvh";
     ),
     responses(
         (status = 200, description = "The retargeted clip, one frame per input frame: BVH on the body's own rig (`rig=input`, the default for a BVH body) or on the canonical skeleton; JSON on the canonical skeleton",
-            content(("application/json"), ("application/x-bvh"))),
+            content(("application/json"), ("application/x-bvh")),
+            headers(("Warning" = String, description = "What to check in the result, as `199 interfacerays \"text\"` (e.g. seated frames with no seat under them in the source scene); the text of the CLI's warning and of RetargetClipResponse.warnings"))),
         (status = 400, description = "Malformed request (the field names what)", body = Problem, content_type = "application/problem+json"),
         (status = 404, description = "Unknown scene id: upload it again", body = Problem, content_type = "application/problem+json"),
         (status = 422, description = "The target scene cannot serve the source's contacts", body = Problem, content_type = "application/problem+json"),
@@ -559,6 +560,8 @@ async fn retarget(
                 })?;
         let fps = clip.fps;
         let height = cfg.height;
+        let warning =
+            crate::retarget::seat_warning(&crate::retarget::seated_without_seat(&cfg, &clip.poses));
         let out = super::run_clip(&st, cfg, clip.poses, super::ErrorContext::Http).await?;
         let poses: Vec<Pose> = out.iter().map(|o| o.pose).collect();
         let skeleton = Skeleton::new(height);
@@ -596,6 +599,12 @@ async fn retarget(
         let mut res = (StatusCode::OK, buf).into_response();
         res.headers_mut()
             .insert(header::CONTENT_TYPE, HeaderValue::from_static(ctype));
+        // RFC 9111 §5.5 form: code 199 ("miscellaneous"), the agent, the text quoted.
+        if let Some(w) = warning
+            && let Ok(v) = HeaderValue::from_str(&format!("199 interfacerays \"{w}\""))
+        {
+            res.headers_mut().insert(header::WARNING, v);
+        }
         Ok(res)
     }
     .instrument(span)
