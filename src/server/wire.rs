@@ -480,7 +480,41 @@ fn canonical_rig() -> Rig {
     )
 }
 
+/// A `Skeleton.bvh_header` as a client rig, OFFSETs in the client's coordinates.
+fn bvh_rig(s: &proto::Skeleton, to_server: Conversion, field: &str) -> Result<Rig, ApiError> {
+    let field = format!("{field}.bvh_header");
+    if !(s.joint_names.is_empty() && s.parents.is_empty() && s.bind.is_empty()) {
+        return Err(ApiError::invalid(
+            field,
+            "give the skeleton either as bvh_header or as joint_names, parents and bind",
+        ));
+    }
+    let header = s.bvh_header.split("\nMOTION").next().unwrap_or_default();
+    let text = format!("{header}\nMOTION\nFrames: 0\nFrame Time: 0.0333333\n");
+    let file = crate::motion::bvh::parse(&field, &text)
+        .map_err(|e| ApiError::invalid(&field, e.to_string()))?;
+    if file.joints.len() > MAX_JOINTS {
+        return Err(ApiError::invalid(
+            field,
+            format!(
+                "{} joints is over the limit of {MAX_JOINTS}",
+                file.joints.len()
+            ),
+        ));
+    }
+    let clip = MotionClip::from_bvh(&file, &BvhImport::METRES);
+    let bind = clip
+        .bind
+        .iter()
+        .map(|&(p, q)| (to_server.point(p), to_server.rotation(q)))
+        .collect();
+    Ok((clip.joint_names, clip.parents, bind))
+}
+
 fn client_rig(s: &proto::Skeleton, to_server: Conversion, field: &str) -> Result<Rig, ApiError> {
+    if !s.bvh_header.is_empty() {
+        return bvh_rig(s, to_server, field);
+    }
     let n = s.joint_names.len();
     if n == 0 || n > MAX_JOINTS {
         return Err(ApiError::invalid(
@@ -810,11 +844,58 @@ mod tests {
             parents: vec![-1],
             bind: vec![],
             joint_map: Default::default(),
+            bvh_header: String::new(),
         };
         let e = FrameDecoder::new(Some(&s), CoordinateSystem::Gltf, "start.skeleton")
             .err()
             .unwrap();
         assert_eq!(e.field.as_deref(), Some("start.skeleton.parents"));
+    }
+
+    /// A BVH header is the same skeleton as its joints given one by one.
+    #[test]
+    fn a_bvh_header_gives_the_skeleton_of_its_joints() {
+        let text = include_str!("../../assets/real/mocapbank_sit.bvh");
+        let file = crate::motion::bvh::parse("sit", text).unwrap();
+        let clip = MotionClip::from_bvh(&file, &BvhImport::METRES);
+        let explicit = proto::Skeleton {
+            joint_names: clip.joint_names.clone(),
+            parents: clip
+                .parents
+                .iter()
+                .map(|p| p.map_or(-1, |p| p as i32))
+                .collect(),
+            bind: clip
+                .bind
+                .iter()
+                .map(|&(p, _)| proto::Transform {
+                    position: Some(v3(p)),
+                    rotation: Some(quat(Quat::IDENTITY)),
+                })
+                .collect(),
+            ..Default::default()
+        };
+        let header = proto::Skeleton {
+            bvh_header: text.to_string(),
+            ..Default::default()
+        };
+        let cs = CoordinateSystem::Gltf;
+        let a = FrameDecoder::new(Some(&explicit), cs, "s").unwrap();
+        let b = FrameDecoder::new(Some(&header), cs, "s").unwrap();
+        assert_eq!(a.setup(), b.setup());
+        // Both at once is refused, naming the header.
+        let both = proto::Skeleton {
+            bvh_header: text.to_string(),
+            ..explicit
+        };
+        let e = FrameDecoder::new(Some(&both), cs, "s").err().unwrap();
+        assert_eq!(e.field.as_deref(), Some("s.bvh_header"));
+        let bad = proto::Skeleton {
+            bvh_header: "HIERARCHY\nROOT".into(),
+            ..Default::default()
+        };
+        let e = FrameDecoder::new(Some(&bad), cs, "s").err().unwrap();
+        assert_eq!(e.field.as_deref(), Some("s.bvh_header"));
     }
 
     /// `joint_map` reads client name → canonical name, as `--joint SRC=CANONICAL` does.
@@ -836,6 +917,7 @@ mod tests {
                 .iter()
                 .map(|&(k, v)| (k.to_string(), v.to_string()))
                 .collect(),
+            bvh_header: String::new(),
         };
         let new = |s: &proto::Skeleton| {
             FrameDecoder::new(Some(s), CoordinateSystem::Gltf, "start.skeleton")

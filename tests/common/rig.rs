@@ -91,6 +91,7 @@ pub fn rig_of(file: &bvh::BvhFile) -> Rig {
             parents,
             bind: with_ends(&clip.bind),
             joint_map: Default::default(),
+            bvh_header: String::new(),
         },
         frames: clip.frames.iter().map(|f| with_ends(f)).collect(),
         fps: clip.fps,
