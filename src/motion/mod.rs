@@ -6,12 +6,15 @@
 //!   mapped onto the canonical skeleton with a rest-pose correction, and
 //!   [`clip::CanonicalClip`] (canonical local poses).
 //! - [`json`]: the JSON clip format of canonical poses.
+//! - [`limits`], [`hierarchy`]: plausibility checks on client motion and skeletons.
 //!
 //! Pure and synchronous, like `skeleton`: no I/O beyond the `Write` the caller hands in.
 
 pub mod bvh;
 pub mod clip;
+pub mod hierarchy;
 pub mod json;
+pub mod limits;
 pub mod rig;
 
 #[cfg(test)]
