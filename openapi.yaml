@@ -144,9 +144,12 @@ paths:
       requestBody:
         description: 'The source clip: motion JSON (canonical poses) or a BVH file of any supported rig'
         content:
-          application/json: {}
+          application/json:
+            schema:
+              $ref: '#/components/schemas/MotionJson'
           application/x-bvh: {}
           text/plain: {}
+        required: true
       responses:
         '200':
           description: The retargeted clip (canonical skeleton), one frame per input frame
@@ -154,13 +157,31 @@ paths:
             application/json: {}
             application/x-bvh: {}
         '400':
-          description: Malformed request (the field names what)
+          description: Malformed request, a bad query parameter or a pose outside the limits (the field names what)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '401':
+          description: Missing or wrong API key (when the server has one)
           content:
             application/problem+json:
               schema:
                 $ref: '#/components/schemas/Problem'
         '404':
           description: 'Unknown scene id: upload it again'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Over the body or clip-length limits
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: A Content-Encoding other than gzip
           content:
             application/problem+json:
               schema:
@@ -173,6 +194,12 @@ paths:
                 $ref: '#/components/schemas/Problem'
         '503':
           description: Overloaded or shutting down (see Retry-After)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '504':
+          description: Past the request deadline
           content:
             application/problem+json:
               schema:
@@ -235,13 +262,37 @@ paths:
               schema:
                 $ref: '#/components/schemas/PutSceneResponse'
         '400':
-          description: Malformed scene (the field names the part)
+          description: Malformed scene, a bad query parameter or a vertex outside the world bound (the field names the part)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '401':
+          description: Missing or wrong API key (when the server has one)
           content:
             application/problem+json:
               schema:
                 $ref: '#/components/schemas/Problem'
         '413':
-          description: Over the size limits
+          description: Over the size limits (body, decompressed body, triangles)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: A Content-Encoding other than gzip
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: Overloaded or shutting down (see Retry-After)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '504':
+          description: Past the request deadline
           content:
             application/problem+json:
               schema:
@@ -265,8 +316,32 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/SceneSummary'
+        '400':
+          description: Not a scene id (64 lower-case hex digits)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '401':
+          description: Missing or wrong API key (when the server has one)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
         '404':
           description: 'Not cached here: upload it again'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: Overloaded or shutting down (see Retry-After)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '504':
+          description: Past the request deadline
           content:
             application/problem+json:
               schema:
@@ -325,6 +400,10 @@ components:
       - request_timeout_ms
       - frame_timeout_ms
       - idle_timeout_ms
+      - world_bound_m
+      - quaternion_norm_tolerance
+      - max_skeleton_joints
+      - min_bone_length_m
       properties:
         frame_timeout_ms:
           type: integer
@@ -356,6 +435,18 @@ components:
         max_sessions:
           type: integer
           minimum: 0
+        max_skeleton_joints:
+          type: integer
+          description: Most joints in a gRPC `Skeleton`.
+          minimum: 0
+        min_bone_length_m:
+          type: number
+          format: float
+          description: Shortest canonical bone (metres) in a client skeleton's bind pose.
+        quaternion_norm_tolerance:
+          type: number
+          format: float
+          description: A rotation quaternion's norm may differ from 1 by at most this (then normalised).
         request_timeout_ms:
           type: integer
           format: int64
@@ -364,6 +455,12 @@ components:
           type: integer
           format: int64
           minimum: 0
+        world_bound_m:
+          type: number
+          format: float
+          description: |-
+            Every client position (joints, hips, scene vertices) lies within ± this many metres
+            of the origin on each axis (`--world-bound`).
     MeshDocument:
       type: object
       description: |-
@@ -376,6 +473,8 @@ components:
           type: array
           items:
             $ref: '#/components/schemas/MeshJson'
+          description: 'At least one mesh: a scene with no furniture is refused.'
+          minItems: 1
       additionalProperties: false
     MeshJson:
       type: object
@@ -405,6 +504,63 @@ components:
               format: int32
               minimum: 0
       additionalProperties: false
+    MotionJson:
+      type: object
+      description: |-
+        The motion JSON clip (`motion::json`), for the API description only: the reader checks
+        it field by field.
+      required:
+      - fps
+      - joints
+      - frames
+      properties:
+        fps:
+          type: number
+          format: float
+          description: Frames per second, 10 to 240.
+          maximum: 240
+          minimum: 10
+        frames:
+          type: array
+          items:
+            $ref: '#/components/schemas/MotionJsonFrame'
+          minItems: 1
+        height:
+          type:
+          - number
+          - 'null'
+          format: float
+          description: Character height in metres (default 1.8).
+        joints:
+          type: array
+          items:
+            type: string
+          description: 'The 25 canonical joint names, each once: the order of every frame''s rotations.'
+          maxItems: 25
+          minItems: 25
+    MotionJsonFrame:
+      type: object
+      description: One frame of a motion JSON clip.
+      required:
+      - hips
+      - rotations
+      properties:
+        hips:
+          type: array
+          items:
+            type: number
+            format: float
+          description: Pelvis world position (metres), within the world bound (`/v1/info` limits).
+        rotations:
+          type: array
+          items:
+            type: array
+            items:
+              type: number
+              format: float
+          description: One quaternion `[x, y, z, w]` per joint of `joints`; non-unit ones are normalised.
+          maxItems: 25
+          minItems: 25
     Problem:
       type: object
       description: RFC 9457 problem details, with the extension member `field`.

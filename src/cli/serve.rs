@@ -3,6 +3,7 @@
 
 use crate::infer::batcher::BatchConfig;
 use crate::infer::{Backend, Generator, Models};
+use crate::motion::limits::MotionLimits;
 use crate::scene::SceneLimits;
 use crate::server::config::{LogFormat, ServerConfig, TlsFiles};
 use anyhow::{Context, bail};
@@ -166,6 +167,14 @@ pub struct Args {
     /// received frame is answered first).
     #[arg(long, env = "IR_DRAIN_GRACE", default_value = "20s", value_parser = parse_duration)]
     pub drain_grace: Duration,
+    /// After SIGTERM, how long /readyz answers 503 before the listeners close (so probes see
+    /// the drain rather than a refused connection).
+    #[arg(long, env = "IR_DRAIN_DELAY", default_value = "2s", value_parser = parse_duration)]
+    pub drain_delay: Duration,
+    /// Client positions (joints, hips, scene vertices) must lie within ±this many metres of
+    /// the origin on every axis; beyond it they are refused as INVALID_ARGUMENT.
+    #[arg(long, env = "IR_WORLD_BOUND", default_value_t = crate::motion::limits::DEFAULT_WORLD_BOUND)]
+    pub world_bound: f32,
 }
 
 /// `parse_duration`, with `us` (microseconds) too.
@@ -219,7 +228,10 @@ impl Args {
             keepalive_interval: self.keepalive,
             keepalive_timeout: d.keepalive_timeout,
             drain_grace: self.drain_grace,
+            drain_delay: self.drain_delay,
             retry_after: d.retry_after,
+            motion_limits: MotionLimits::new(self.world_bound)
+                .map_err(|e| anyhow::anyhow!("--world-bound: {e}"))?,
         })
     }
 }

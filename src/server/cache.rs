@@ -2,13 +2,14 @@
 //! (estimated) bytes and evicted least-recently-used. The only state shared between sessions.
 //!
 //! Two maps: `by_id` (SceneId → scene, weighted by bytes) and `by_upload` (digest of the
-//! uploaded bytes and import options → SceneId). Building goes through `by_upload`'s
+//! uploaded bytes, their resolved format and the import options → SceneId). Building goes through `by_upload`'s
 //! `try_get_with`, so concurrent uploads of the same bytes wait for one build; different
 //! uploads of the same furniture (another mesh order, OBJ vs GLB) build separately but end as
 //! one `by_id` entry.
 
 use super::error::{ApiError, ErrorKind};
 use super::metrics::Metrics;
+use crate::motion::limits::MotionLimits;
 use crate::scene::import::{Format, ImportOptions};
 use crate::scene::{Label, Mesh, Scene, SceneError, SceneId, SceneLimits};
 use bytes::Bytes;
@@ -30,8 +31,30 @@ pub enum Upload {
     Meshes(Vec<Mesh>),
 }
 
+/// The format a file is read as: the one named, else the one its bytes show. The digest keys
+/// on this, so the same bytes sent with and without a format share one cache entry.
+fn resolved(format: Option<Format>, bytes: &[u8]) -> Option<Format> {
+    format.or_else(|| Format::sniff(bytes))
+}
+
+/// Every vertex of a built scene inside the world bound: coordinates like 1e38 build, but no
+/// character can reach them and they break the sensing arithmetic.
+fn check_world(scene: &Scene, limits: &MotionLimits, field: &str) -> Result<(), ApiError> {
+    for (i, m) in scene.meshes().iter().enumerate() {
+        for (v, p) in m.positions.iter().enumerate() {
+            if let Err(e) = limits.position(m.transform.transform_point3(*p)) {
+                return Err(ApiError::invalid(
+                    field,
+                    format!("mesh {i} ('{}'), vertex {v}: {e}", m.name),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
 impl Upload {
-    /// Digest of everything that decides the built scene.
+    /// Digest of everything that decides the built scene (the format as resolved).
     fn digest(&self) -> [u8; 32] {
         let mut h = Sha256::new();
         match self {
@@ -41,7 +64,7 @@ impl Upload {
                 options,
             } => {
                 h.update(b"file\0");
-                h.update([format.map_or(0, |f| f as u8 + 1)]);
+                h.update([resolved(*format, bytes).map_or(0, |f| f as u8 + 1)]);
                 h.update(options.scale.to_le_bytes());
                 h.update([
                     options.up_axis as u8,
@@ -84,7 +107,7 @@ impl Upload {
                 format,
                 options,
             } => {
-                let format = match format.or_else(|| Format::sniff(&bytes)) {
+                let format = match resolved(format, &bytes) {
                     Some(f) => f,
                     None => {
                         return Err(SceneError::Parse {
@@ -181,6 +204,7 @@ pub struct SceneCache {
     by_id: Cache<SceneId, Arc<Scene>>,
     by_upload: Cache<[u8; 32], SceneId>,
     limits: SceneLimits,
+    world: MotionLimits,
     metrics: Arc<Metrics>,
 }
 
@@ -189,7 +213,12 @@ const MAX_UPLOAD_KEYS: u64 = 100_000;
 
 impl SceneCache {
     /// A cache holding up to `max_bytes` of scenes.
-    pub fn new(max_bytes: u64, limits: SceneLimits, metrics: Arc<Metrics>) -> SceneCache {
+    pub fn new(
+        max_bytes: u64,
+        limits: SceneLimits,
+        world: MotionLimits,
+        metrics: Arc<Metrics>,
+    ) -> SceneCache {
         let by_id = Cache::builder()
             .max_capacity(max_bytes)
             .weigher(|_: &SceneId, s: &Arc<Scene>| {
@@ -201,6 +230,7 @@ impl SceneCache {
             by_id,
             by_upload,
             limits,
+            world,
             metrics,
         }
     }
@@ -228,13 +258,18 @@ impl SceneCache {
             .try_get_with(digest, async {
                 let limits = self.limits;
                 let metrics = self.metrics.clone();
+                let world = self.world;
+                let owned_field = field.to_string();
                 let scene = tokio::task::spawn_blocking(move || {
                     metrics.cache_builds.inc();
-                    upload.build(&limits)
+                    let scene = upload
+                        .build(&limits)
+                        .map_err(|e| scene_error(&owned_field, &e))?;
+                    check_world(&scene, &world, &owned_field)?;
+                    Ok::<_, ApiError>(scene)
                 })
                 .await
-                .map_err(|e| ApiError::internal(format!("scene build task failed: {e}")))?
-                .map_err(|e| scene_error(field, &e))?;
+                .map_err(|e| ApiError::internal(format!("scene build task failed: {e}")))??;
                 let id = scene.id().clone();
                 // The same furniture uploaded differently keeps its first entry.
                 let scene = Arc::new(scene);
@@ -304,7 +339,15 @@ mod tests {
 
     fn cache(bytes: u64) -> (SceneCache, Arc<Metrics>) {
         let m = Arc::new(Metrics::new());
-        (SceneCache::new(bytes, SceneLimits::default(), m.clone()), m)
+        (
+            SceneCache::new(
+                bytes,
+                SceneLimits::default(),
+                MotionLimits::default(),
+                m.clone(),
+            ),
+            m,
+        )
     }
 
     fn glb() -> Bytes {

@@ -1,6 +1,7 @@
-//! Server settings: what `serve`'s flags fill in (DESIGN §6, issue 6 item 6).
+//! Server settings: what `serve`'s flags fill in (DESIGN §6).
 
 use crate::infer::batcher::BatchConfig;
+use crate::motion::limits::MotionLimits;
 use crate::scene::SceneLimits;
 use std::net::SocketAddr;
 use std::path::PathBuf;
@@ -57,8 +58,14 @@ pub struct ServerConfig {
     pub keepalive_timeout: Duration,
     /// After SIGTERM: how long live streams may continue before they are ended.
     pub drain_grace: Duration,
+    /// After SIGTERM: how long `/readyz` answers 503 (and gRPC health NOT_SERVING) before the
+    /// listeners close, so probes and load balancers see the drain instead of a refused
+    /// connection.
+    pub drain_delay: Duration,
     /// Retry-After sent with load-shedding refusals.
     pub retry_after: Duration,
+    /// Plausibility limits on client motion (world bound of positions, quaternion norms).
+    pub motion_limits: MotionLimits,
 }
 
 impl Default for ServerConfig {
@@ -84,7 +91,9 @@ impl Default for ServerConfig {
             keepalive_interval: Duration::from_secs(30),
             keepalive_timeout: Duration::from_secs(10),
             drain_grace: Duration::from_secs(20),
+            drain_delay: Duration::from_secs(2),
             retry_after: Duration::from_secs(1),
+            motion_limits: MotionLimits::default(),
         }
     }
 }

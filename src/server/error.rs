@@ -26,6 +26,10 @@ pub enum ErrorKind {
     Unavailable,
     /// A frame or request ran past its deadline.
     DeadlineExceeded,
+    /// An HTTP method a route does not serve (405; UNIMPLEMENTED on gRPC).
+    MethodNotAllowed,
+    /// An HTTP body in an encoding the server cannot read (415; INVALID_ARGUMENT on gRPC).
+    UnsupportedMediaType,
     /// A bug or an inference backend failure.
     Internal,
 }
@@ -90,6 +94,17 @@ impl ApiError {
         .with_retry_after(retry_after)
     }
 
+    /// A message over the size limit, from the decoder's own message (which gives the size).
+    pub fn message_too_large(decoder_message: &str, limit: usize) -> ApiError {
+        ApiError::new(
+            ErrorKind::ResourceExhausted,
+            format!(
+                "message too large for this server (limit {limit} bytes, --max-message-bytes): \
+                 {decoder_message}"
+            ),
+        )
+    }
+
     pub fn unknown_scene(field: &str, id: &str) -> ApiError {
         ApiError::new(
             ErrorKind::NotFound,
@@ -102,13 +117,16 @@ impl ApiError {
 
     pub fn grpc_code(&self) -> tonic::Code {
         match self.kind {
-            ErrorKind::InvalidArgument => tonic::Code::InvalidArgument,
+            ErrorKind::InvalidArgument | ErrorKind::UnsupportedMediaType => {
+                tonic::Code::InvalidArgument
+            }
             ErrorKind::FailedPrecondition => tonic::Code::FailedPrecondition,
             ErrorKind::NotFound => tonic::Code::NotFound,
             ErrorKind::ResourceExhausted => tonic::Code::ResourceExhausted,
             ErrorKind::Unauthenticated => tonic::Code::Unauthenticated,
             ErrorKind::Unavailable => tonic::Code::Unavailable,
             ErrorKind::DeadlineExceeded => tonic::Code::DeadlineExceeded,
+            ErrorKind::MethodNotAllowed => tonic::Code::Unimplemented,
             ErrorKind::Internal => tonic::Code::Internal,
         }
     }
@@ -116,6 +134,7 @@ impl ApiError {
     pub fn http_status(&self) -> StatusCode {
         match self.kind {
             ErrorKind::InvalidArgument => StatusCode::BAD_REQUEST,
+            ErrorKind::UnsupportedMediaType => StatusCode::UNSUPPORTED_MEDIA_TYPE,
             ErrorKind::FailedPrecondition => StatusCode::UNPROCESSABLE_ENTITY,
             ErrorKind::NotFound => StatusCode::NOT_FOUND,
             ErrorKind::ResourceExhausted if self.retry_after.is_some() => {
@@ -125,6 +144,7 @@ impl ApiError {
             ErrorKind::Unauthenticated => StatusCode::UNAUTHORIZED,
             ErrorKind::Unavailable => StatusCode::SERVICE_UNAVAILABLE,
             ErrorKind::DeadlineExceeded => StatusCode::GATEWAY_TIMEOUT,
+            ErrorKind::MethodNotAllowed => StatusCode::METHOD_NOT_ALLOWED,
             ErrorKind::Internal => StatusCode::INTERNAL_SERVER_ERROR,
         }
     }
@@ -184,6 +204,7 @@ fn code_name(code: tonic::Code) -> &'static str {
         tonic::Code::Unauthenticated => "UNAUTHENTICATED",
         tonic::Code::Unavailable => "UNAVAILABLE",
         tonic::Code::DeadlineExceeded => "DEADLINE_EXCEEDED",
+        tonic::Code::Unimplemented => "UNIMPLEMENTED",
         _ => "INTERNAL",
     }
 }

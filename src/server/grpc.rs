@@ -48,7 +48,12 @@ pub async fn open(
 ) -> Result<Opened, ApiError> {
     let coords =
         wire::coordinate_system(s.coordinate_system, &format!("{field}.coordinate_system"))?;
-    let decoder = FrameDecoder::new(s.skeleton.as_ref(), coords, &format!("{field}.skeleton"))?;
+    let decoder = FrameDecoder::new(
+        s.skeleton.as_ref(),
+        coords,
+        state.cfg.motion_limits,
+        &format!("{field}.skeleton"),
+    )?;
     let source = wire::scene(&state.cache, s.source.as_ref(), &format!("{field}.source")).await?;
     let target = wire::scene(&state.cache, s.target.as_ref(), &format!("{field}.target")).await?;
     // As REST and the CLI do for a BVH: an unset height is measured from the rig's bind pose.
@@ -200,6 +205,22 @@ enum End {
     Error(ApiError),
 }
 
+/// A request message the stream could not read. A message the decoder refused (over the size
+/// limit, not protobuf) ends the stream with a status, since the client is still there to read
+/// it; a transport failure means the client went away.
+fn inbound_error(e: &Status, field: &str, limit: usize) -> End {
+    match e.code() {
+        tonic::Code::OutOfRange | tonic::Code::ResourceExhausted => {
+            End::Error(ApiError::message_too_large(e.message(), limit).with_field(field))
+        }
+        tonic::Code::Internal if e.message().contains("decode") => End::Error(ApiError::invalid(
+            field,
+            format!("not a valid RetargetRequest: {}", e.message()),
+        )),
+        _ => End::ClientGone,
+    }
+}
+
 async fn run_stream(
     st: Arc<AppState>,
     guard: SessionGuard,
@@ -222,7 +243,7 @@ async fn run_stream(
                     format!("no `start` message within {idle:?}"),
                 ));
             }
-            Ok(Err(_)) => return End::ClientGone,
+            Ok(Err(e)) => return inbound_error(&e, "start", st.cfg.max_message_bytes),
             Ok(Ok(None)) => return End::ClientDone,
             Ok(Ok(Some(proto::RetargetRequest {
                 message: Some(proto::retarget_request::Message::Start(s)),
@@ -284,7 +305,7 @@ async fn run_stream(
                         format!("no frame for {idle:?}; the session is closed"),
                     ));
                 }
-                Ok(Err(_)) => return End::ClientGone,
+                Ok(Err(e)) => return inbound_error(&e, "frame", st.cfg.max_message_bytes),
                 Ok(Ok(None)) => return End::ClientDone,
                 Ok(Ok(Some(proto::RetargetRequest {
                     message: Some(proto::retarget_request::Message::Frame(f)),

@@ -7,6 +7,7 @@ use super::AppState;
 use super::cache::{SceneSummary, Upload};
 use super::coords::CoordinateSystem;
 use super::error::{ApiError, ErrorKind, Problem};
+use super::extract::{Body, Params};
 use super::layers;
 use crate::motion::bvh::{self, BvhImport};
 use crate::motion::clip::MotionClip;
@@ -15,7 +16,7 @@ use crate::scene::{Label, Mesh};
 use crate::skeleton::{DEFAULT_HEIGHT, Pose, Skeleton};
 use axum::Json;
 use axum::body::Bytes;
-use axum::extract::{DefaultBodyLimit, Path, Query, Request, State};
+use axum::extract::{DefaultBodyLimit, Path, Request, State};
 use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
 use axum::middleware::{self, Next};
 use axum::response::{IntoResponse, Response};
@@ -72,6 +73,7 @@ pub fn router(state: Arc<AppState>) -> axum::Router {
         .route("/metrics", get(metrics))
         .route("/openapi.yaml", get(openapi_yaml))
         .fallback(not_found)
+        .method_not_allowed_fallback(method_not_allowed)
         .layer(middleware::from_fn_with_state(state.clone(), deadline))
         .layer(DefaultBodyLimit::max(cfg.max_message_bytes))
         .layer(stack)
@@ -93,6 +95,13 @@ async fn deadline(State(st): St, req: Request, next: Next) -> Response {
 
 async fn not_found() -> ApiError {
     ApiError::new(ErrorKind::NotFound, "no such route: see /openapi.yaml")
+}
+
+async fn method_not_allowed() -> ApiError {
+    ApiError::new(
+        ErrorKind::MethodNotAllowed,
+        "method not allowed on this route: see /openapi.yaml",
+    )
 }
 
 fn count(st: &AppState, e: ApiError) -> ApiError {
@@ -141,6 +150,8 @@ pub struct PutSceneResponse {
 #[derive(Debug, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct MeshDocument {
+    /// At least one mesh: a scene with no furniture is refused.
+    #[schema(min_items = 1)]
     pub meshes: Vec<MeshJson>,
 }
 
@@ -290,15 +301,19 @@ fn scene_upload(headers: &HeaderMap, p: &SceneParams, body: Bytes) -> Result<Upl
     responses(
         (status = 201, description = "Built and cached", body = PutSceneResponse),
         (status = 200, description = "Already cached", body = PutSceneResponse),
-        (status = 400, description = "Malformed scene (the field names the part)", body = Problem, content_type = "application/problem+json"),
-        (status = 413, description = "Over the size limits", body = Problem, content_type = "application/problem+json"),
+        (status = 400, description = "Malformed scene, a bad query parameter or a vertex outside the world bound (the field names the part)", body = Problem, content_type = "application/problem+json"),
+        (status = 413, description = "Over the size limits (body, decompressed body, triangles)", body = Problem, content_type = "application/problem+json"),
+        (status = 415, description = "A Content-Encoding other than gzip", body = Problem, content_type = "application/problem+json"),
+        (status = 401, description = "Missing or wrong API key (when the server has one)", body = Problem, content_type = "application/problem+json"),
+        (status = 503, description = "Overloaded or shutting down (see Retry-After)", body = Problem, content_type = "application/problem+json"),
+        (status = 504, description = "Past the request deadline", body = Problem, content_type = "application/problem+json"),
     )
 )]
 async fn put_scene(
     State(st): St,
-    Query(p): Query<SceneParams>,
+    Params(p): Params<SceneParams>,
     headers: HeaderMap,
-    body: Bytes,
+    Body(body): Body,
 ) -> Result<Response, ApiError> {
     let result = async {
         let upload = scene_upload(&headers, &p, body)?;
@@ -326,7 +341,11 @@ async fn put_scene(
     params(("id" = String, Path, description = "Scene content id (64 hex digits)")),
     responses(
         (status = 200, description = "Cached", body = SceneSummary),
+        (status = 400, description = "Not a scene id (64 lower-case hex digits)", body = Problem, content_type = "application/problem+json"),
         (status = 404, description = "Not cached here: upload it again", body = Problem, content_type = "application/problem+json"),
+        (status = 401, description = "Missing or wrong API key (when the server has one)", body = Problem, content_type = "application/problem+json"),
+        (status = 503, description = "Overloaded or shutting down (see Retry-After)", body = Problem, content_type = "application/problem+json"),
+        (status = 504, description = "Past the request deadline", body = Problem, content_type = "application/problem+json"),
     )
 )]
 async fn get_scene(State(st): St, Path(id): Path<String>) -> Result<Json<SceneSummary>, ApiError> {
@@ -365,6 +384,13 @@ struct ClipIn {
     poses: Vec<Pose>,
     fps: f32,
     height: Option<f32>,
+    from: ClipFormat,
+}
+
+#[derive(Clone, Copy)]
+enum ClipFormat {
+    Json,
+    Bvh,
 }
 
 fn bvh_clip(text: &str, p: &RetargetParams) -> Result<ClipIn, ApiError> {
@@ -406,6 +432,7 @@ fn bvh_clip(text: &str, p: &RetargetParams) -> Result<ClipIn, ApiError> {
         poses: clip.to_canonical_poses(&map),
         fps: file.fps(),
         height: super::wire::bvh_height(&file, &import),
+        from: ClipFormat::Bvh,
     })
 }
 
@@ -427,7 +454,36 @@ fn json_clip(text: &str) -> Result<ClipIn, ApiError> {
         poses: c.poses,
         fps: c.fps,
         height: Some(c.skeleton.height),
+        from: ClipFormat::Json,
     })
+}
+
+/// The motion JSON clip (`motion::json`), for the API description only: the reader checks
+/// it field by field.
+#[derive(ToSchema)]
+#[allow(dead_code)]
+pub struct MotionJson {
+    /// Frames per second, 10 to 240.
+    #[schema(minimum = 10, maximum = 240)]
+    fps: f32,
+    /// Character height in metres (default 1.8).
+    height: Option<f32>,
+    /// The 25 canonical joint names, each once: the order of every frame's rotations.
+    #[schema(min_items = 25, max_items = 25)]
+    joints: Vec<String>,
+    #[schema(min_items = 1)]
+    frames: Vec<MotionJsonFrame>,
+}
+
+/// One frame of a motion JSON clip.
+#[derive(ToSchema)]
+#[allow(dead_code)]
+pub struct MotionJsonFrame {
+    /// Pelvis world position (metres), within the world bound (`/v1/info` limits).
+    hips: [f32; 3],
+    /// One quaternion `[x, y, z, w]` per joint of `joints`; non-unit ones are normalised.
+    #[schema(min_items = 25, max_items = 25)]
+    rotations: Vec<[f32; 4]>,
 }
 
 /// Whether the client asked for BVH back.
@@ -453,22 +509,26 @@ const BVH_TYPE: &str = "application/x-bvh";
     params(RetargetParams),
     request_body(
         description = "The source clip: motion JSON (canonical poses) or a BVH file of any supported rig",
-        content(("application/json"), ("application/x-bvh"), ("text/plain"))
+        content((MotionJson = "application/json"), ("application/x-bvh"), ("text/plain"))
     ),
     responses(
         (status = 200, description = "The retargeted clip (canonical skeleton), one frame per input frame",
             content(("application/json"), ("application/x-bvh"))),
-        (status = 400, description = "Malformed request (the field names what)", body = Problem, content_type = "application/problem+json"),
+        (status = 400, description = "Malformed request, a bad query parameter or a pose outside the limits (the field names what)", body = Problem, content_type = "application/problem+json"),
         (status = 404, description = "Unknown scene id: upload it again", body = Problem, content_type = "application/problem+json"),
+        (status = 413, description = "Over the body or clip-length limits", body = Problem, content_type = "application/problem+json"),
+        (status = 415, description = "A Content-Encoding other than gzip", body = Problem, content_type = "application/problem+json"),
         (status = 422, description = "The target scene cannot serve the source's contacts", body = Problem, content_type = "application/problem+json"),
+        (status = 401, description = "Missing or wrong API key (when the server has one)", body = Problem, content_type = "application/problem+json"),
         (status = 503, description = "Overloaded or shutting down (see Retry-After)", body = Problem, content_type = "application/problem+json"),
+        (status = 504, description = "Past the request deadline", body = Problem, content_type = "application/problem+json"),
     )
 )]
 async fn retarget(
     State(st): St,
-    Query(p): Query<RetargetParams>,
+    Params(p): Params<RetargetParams>,
     headers: HeaderMap,
-    body: Bytes,
+    Body(body): Body,
 ) -> Result<Response, ApiError> {
     let span = tracing::info_span!("clip", transport = "http");
     let result = async {
@@ -498,6 +558,14 @@ async fn retarget(
             )
             .with_field("frames"));
         }
+        // Hips beyond the world bound: a JSON clip names the frame, a BVH the body.
+        st.cfg.motion_limits.poses(&clip.poses).map_err(|e| {
+            let field = match clip.from {
+                ClipFormat::Json => format!("frames[{}].{}", e.frame, e.field),
+                ClipFormat::Bvh => "body".to_string(),
+            };
+            ApiError::invalid(field, e.to_string())
+        })?;
         let source = st.cache.get(&p.source, "source").await?;
         let target = st.cache.get(&p.target, "target").await?;
         // The query as the gRPC options, so both go through one mapping.
@@ -558,6 +626,15 @@ pub struct Limits {
     pub request_timeout_ms: u64,
     pub frame_timeout_ms: u64,
     pub idle_timeout_ms: u64,
+    /// Every client position (joints, hips, scene vertices) lies within ± this many metres
+    /// of the origin on each axis (`--world-bound`).
+    pub world_bound_m: f32,
+    /// A rotation quaternion's norm may differ from 1 by at most this (then normalised).
+    pub quaternion_norm_tolerance: f32,
+    /// Most joints in a gRPC `Skeleton`.
+    pub max_skeleton_joints: usize,
+    /// Shortest canonical bone (metres) in a client skeleton's bind pose.
+    pub min_bone_length_m: f32,
 }
 
 /// Model and server information.
@@ -600,6 +677,10 @@ async fn info(State(st): St) -> Json<Info> {
             request_timeout_ms: c.request_timeout.as_millis() as u64,
             frame_timeout_ms: c.frame_timeout.as_millis() as u64,
             idle_timeout_ms: c.idle_timeout.as_millis() as u64,
+            world_bound_m: c.motion_limits.world_bound(),
+            quaternion_norm_tolerance: crate::motion::limits::QUAT_NORM_TOLERANCE,
+            max_skeleton_joints: super::wire::MAX_JOINTS,
+            min_bone_length_m: crate::motion::hierarchy::MIN_BONE_LENGTH,
         },
         coordinate_systems: ["GLTF", "UNITY", "UNREAL"].map(String::from).to_vec(),
         sessions_active: st.sessions_active(),
@@ -673,6 +754,8 @@ async fn openapi_yaml() -> Response {
         SceneSummary,
         MeshDocument,
         MeshJson,
+        MotionJson,
+        MotionJsonFrame,
         Problem,
         Info,
         Limits

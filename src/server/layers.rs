@@ -282,6 +282,77 @@ where
     }
 }
 
+/// Rewrites the decoder's OUT_OF_RANGE for an oversized unary request into RESOURCE_EXHAUSTED
+/// with a BadRequest naming the request field: tonic answers it before any handler runs, and
+/// the proto promises RESOURCE_EXHAUSTED for every size limit. Streams map their own.
+#[derive(Clone)]
+pub struct TooLargeLayer {
+    limit: usize,
+    field: fn(&str) -> Option<&'static str>,
+}
+
+impl TooLargeLayer {
+    /// `field` names the request field for a path (`None`: no field).
+    pub fn new(limit: usize, field: fn(&str) -> Option<&'static str>) -> TooLargeLayer {
+        TooLargeLayer { limit, field }
+    }
+}
+
+impl<S> Layer<S> for TooLargeLayer {
+    type Service = TooLarge<S>;
+    fn layer(&self, inner: S) -> Self::Service {
+        TooLarge {
+            inner,
+            layer: self.clone(),
+        }
+    }
+}
+
+#[derive(Clone)]
+pub struct TooLarge<S> {
+    inner: S,
+    layer: TooLargeLayer,
+}
+
+/// The decoder's refusal of an oversized message, if `res` is one.
+fn decoder_too_large<B>(res: &Response<B>) -> Option<String> {
+    let status = tonic::Status::from_header_map(res.headers())?;
+    (status.code() == tonic::Code::OutOfRange && status.message().contains("length too large"))
+        .then(|| status.message().to_string())
+}
+
+impl<S, B> Service<Request<B>> for TooLarge<S>
+where
+    S: Service<Request<B>, Response = Response<tonic::body::Body>> + Clone + Send + 'static,
+    S::Future: Send + 'static,
+    B: Send + 'static,
+{
+    type Response = Response<tonic::body::Body>;
+    type Error = S::Error;
+    type Future = BoxFuture<'static, Result<Self::Response, S::Error>>;
+
+    fn poll_ready(&mut self, cx: &mut Context<'_>) -> Poll<Result<(), Self::Error>> {
+        self.inner.poll_ready(cx)
+    }
+
+    fn call(&mut self, req: Request<B>) -> Self::Future {
+        let field = (self.layer.field)(req.uri().path());
+        let limit = self.layer.limit;
+        let fut = self.inner.call(req);
+        Box::pin(async move {
+            let res = fut.await?;
+            Ok(match decoder_too_large(&res) {
+                Some(message) => {
+                    let mut e = ApiError::message_too_large(&message, limit);
+                    e.field = field.map(String::from);
+                    reject_grpc(&e)
+                }
+                None => res,
+            })
+        })
+    }
+}
+
 /// gRPC refusal: a trailers-only response carrying the status.
 pub fn reject_grpc(e: &ApiError) -> Response<tonic::body::Body> {
     e.to_status().into_http()

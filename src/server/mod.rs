@@ -8,9 +8,9 @@
 //! - [`cache`]: scenes by content id; [`engine`]: batcher + compute pool.
 //! - [`layers`]: auth and load shedding (both transports); [`metrics`]; [`error`].
 //!
-//! Shutdown ([`serve`]'s `shutdown` future, SIGTERM in the CLI): readiness turns false and
-//! gRPC health NOT_SERVING, both listeners stop accepting, live streams go on for
-//! `drain_grace`, then each answers the frame it holds and ends with UNAVAILABLE; the
+//! Shutdown ([`serve`]'s `shutdown` future, SIGTERM in the CLI): readiness turns false
+//! (`/readyz` 503) and gRPC health NOT_SERVING, new streams are refused UNAVAILABLE; after
+//! `drain_delay` both listeners stop accepting, live streams go on for `drain_grace`, then each answers the frame it holds and ends with UNAVAILABLE; the
 //! function returns when every connection is closed.
 
 pub mod cache;
@@ -18,6 +18,7 @@ pub mod config;
 pub mod coords;
 pub mod engine;
 pub mod error;
+pub mod extract;
 pub mod grpc;
 pub mod http;
 pub mod layers;
@@ -103,7 +104,12 @@ pub fn new_session_id() -> String {
 impl AppState {
     pub fn new(cfg: ServerConfig, model: Arc<dyn Generator>) -> AppState {
         let metrics = Arc::new(Metrics::new());
-        let cache = SceneCache::new(cfg.scene_cache_bytes, cfg.scene_limits, metrics.clone());
+        let cache = SceneCache::new(
+            cfg.scene_cache_bytes,
+            cfg.scene_limits,
+            cfg.motion_limits,
+            metrics.clone(),
+        );
         let engine = Engine::new(
             model,
             cfg.batch,
@@ -308,6 +314,15 @@ fn grpc_key_in_message(path: &str) -> bool {
     )
 }
 
+/// The request field an oversized unary gRPC message is reported against.
+fn grpc_message_field(path: &str) -> Option<&'static str> {
+    match path {
+        "/interfacerays.v1.Retargeter/PutScene" => Some("scene"),
+        "/interfacerays.v1.Retargeter/RetargetClip" => Some("frames"),
+        _ => None,
+    }
+}
+
 /// Run both transports until `shutdown` resolves, then drain (module doc). `on_bound` is
 /// called once both listeners are bound.
 pub async fn serve(
@@ -346,11 +361,19 @@ pub async fn serve(
             proto::retargeter_server::RetargeterServer::new(grpc::GrpcService::new(state.clone()))
                 .max_decoding_message_size(cfg.max_message_bytes)
                 .max_encoding_message_size(cfg.max_message_bytes);
-        let reflection = tonic_reflection::server::Builder::configure()
-            .register_encoded_file_descriptor_set(proto::FILE_DESCRIPTOR_SET)
-            .register_encoded_file_descriptor_set(tonic_health::pb::FILE_DESCRIPTOR_SET)
+        // Both reflection versions: grpcurl and current tools speak v1, grpcio-reflection's
+        // client and older ghz only v1alpha.
+        let reflection = || {
+            tonic_reflection::server::Builder::configure()
+                .register_encoded_file_descriptor_set(proto::FILE_DESCRIPTOR_SET)
+                .register_encoded_file_descriptor_set(tonic_health::pb::FILE_DESCRIPTOR_SET)
+        };
+        let reflection_v1 = reflection()
             .build_v1()
-            .context("building gRPC reflection")?;
+            .context("building gRPC reflection v1")?;
+        let reflection_v1alpha = reflection()
+            .build_v1alpha()
+            .context("building gRPC reflection v1alpha")?;
         let layers = tower::ServiceBuilder::new()
             .layer(layers::AuthLayer::new(
                 cfg.api_key.clone(),
@@ -365,6 +388,10 @@ pub async fn serve(
                 layers::reject_grpc,
                 state.metrics.clone(),
                 "grpc",
+            ))
+            .layer(layers::TooLargeLayer::new(
+                cfg.max_message_bytes,
+                grpc_message_field,
             ))
             .into_inner();
         let mut builder = tonic::transport::Server::builder();
@@ -390,7 +417,8 @@ pub async fn serve(
             .layer(layers)
             .trace_fn(|req| tracing::info_span!("grpc", path = %req.uri().path()))
             .add_service(health_service)
-            .add_service(reflection)
+            .add_service(reflection_v1)
+            .add_service(reflection_v1alpha)
             .add_service(svc);
         let incoming = nodelay_incoming(grpc_listener);
         tokio::spawn(async move {
@@ -453,6 +481,8 @@ pub async fn serve(
     health
         .set_not_serving::<proto::retargeter_server::RetargeterServer<grpc::GrpcService>>()
         .await;
+    // Probes see 503 for a while before the listeners close and they see connection refused.
+    tokio::time::sleep(cfg.drain_delay).await;
     let _ = accepting_tx.send(false);
     // Live streams continue for the grace period (or until they all end).
     let deadline = Instant::now() + cfg.drain_grace;

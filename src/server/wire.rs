@@ -9,6 +9,8 @@ use super::error::ApiError;
 use super::proto;
 use crate::motion::bvh::{BvhFile, BvhImport};
 use crate::motion::clip::{MotionClip, local_pose};
+use crate::motion::hierarchy::{self, HierarchyError};
+use crate::motion::limits::MotionLimits;
 use crate::retarget::{
     HEIGHT_RANGE, Method, SessionConfig, SessionOptions, StepOutput, WeightOverrides,
 };
@@ -21,8 +23,6 @@ use std::sync::Arc;
 
 /// Most joints in a client skeleton.
 pub const MAX_JOINTS: usize = 512;
-/// Quaternions shorter than this are zero, not normalisable.
-const MIN_QUAT_NORM: f32 = 1e-6;
 
 pub fn coordinate_system(v: i32, field: &str) -> Result<CoordinateSystem, ApiError> {
     match proto::CoordinateSystem::try_from(v) {
@@ -277,6 +277,7 @@ pub fn session_config(
 /// `motion::clip`, then local rotations.
 pub struct FrameDecoder {
     to_server: Conversion,
+    limits: MotionLimits,
     clip: MotionClip,
     map: JointMap,
     correction: [Quat; JOINT_COUNT],
@@ -288,12 +289,13 @@ impl FrameDecoder {
     pub fn new(
         skeleton: Option<&proto::Skeleton>,
         coords: CoordinateSystem,
+        limits: MotionLimits,
         field: &str,
     ) -> Result<FrameDecoder, ApiError> {
         let to_server = coords.to_server();
         let (names, parents, bind) = match skeleton {
             None => canonical_rig(),
-            Some(s) => client_rig(s, to_server, field)?,
+            Some(s) => client_rig(s, to_server, &limits, field)?,
         };
         let clip = MotionClip {
             fps: 30.0,
@@ -312,9 +314,12 @@ impl FrameDecoder {
         let map = clip
             .joint_map(&overrides)
             .map_err(|e| ApiError::invalid(format!("{field}.joint_names"), e.to_string()))?;
+        let positions: Vec<Vec3> = clip.bind.iter().map(|b| b.0).collect();
+        hierarchy::check_bones(&map, &positions).map_err(|e| hierarchy_error(&e, field))?;
         let correction = clip.rest_correction(&map);
         Ok(FrameDecoder {
             to_server,
+            limits,
             clip,
             map,
             correction,
@@ -353,8 +358,8 @@ impl FrameDecoder {
         frame.clear();
         for (i, t) in joints.iter().enumerate() {
             let name = &self.clip.joint_names[i];
-            let (p, q) = transform(t, &format!("{field}.joints[{i}]"), name)?;
-            frame.push((self.to_server.point(p), self.to_server.rotation(q)));
+            let at = format!("{field}.joints[{i}]");
+            frame.push(transform(t, self.to_server, &self.limits, &at, name)?);
         }
         self.clip
             .canonical_frame_into(0, &self.map, &self.correction, &mut self.scratch);
@@ -362,35 +367,41 @@ impl FrameDecoder {
     }
 }
 
-/// A checked transform: finite position, finite non-zero (normalised) rotation.
-fn transform(t: &proto::Transform, field: &str, joint: &str) -> Result<(Vec3, Quat), ApiError> {
+/// A checked transform in the server frame: a position inside the world bound, a rotation
+/// within the norm tolerance (normalised), as [`MotionLimits`] says.
+fn transform(
+    t: &proto::Transform,
+    to_server: Conversion,
+    limits: &MotionLimits,
+    field: &str,
+    joint: &str,
+) -> Result<(Vec3, Quat), ApiError> {
     let p = t.position.as_ref().ok_or_else(|| {
         ApiError::invalid(
             format!("{field}.position"),
             format!("joint '{joint}': missing"),
         )
     })?;
-    let p = Vec3::new(p.x, p.y, p.z);
-    if !p.is_finite() {
-        return Err(ApiError::invalid(
-            format!("{field}.position"),
-            format!("joint '{joint}': position {p} is not finite (NaN or Inf)"),
-        ));
-    }
+    let p = limits
+        .position(to_server.point(Vec3::new(p.x, p.y, p.z)))
+        .map_err(|e| {
+            ApiError::invalid(
+                format!("{field}.position"),
+                format!("joint '{joint}': {e} (metres, glTF frame)"),
+            )
+        })?;
     let q = t.rotation.as_ref().ok_or_else(|| {
         ApiError::invalid(
             format!("{field}.rotation"),
             format!("joint '{joint}': missing"),
         )
     })?;
-    let q = Quat::from_xyzw(q.x, q.y, q.z, q.w);
-    if !q.is_finite() || q.length() < MIN_QUAT_NORM {
-        return Err(ApiError::invalid(
-            format!("{field}.rotation"),
-            format!("joint '{joint}': rotation {q} is not a finite non-zero quaternion"),
-        ));
-    }
-    Ok((p, q.normalize()))
+    let q = limits
+        .rotation(Quat::from_xyzw(q.x, q.y, q.z, q.w))
+        .map_err(|e| {
+            ApiError::invalid(format!("{field}.rotation"), format!("joint '{joint}': {e}"))
+        })?;
+    Ok((p, to_server.rotation(q)))
 }
 
 type Rig = (Vec<String>, Vec<Option<usize>>, Vec<(Vec3, Quat)>);
@@ -409,7 +420,23 @@ fn canonical_rig() -> Rig {
     )
 }
 
-fn client_rig(s: &proto::Skeleton, to_server: Conversion, field: &str) -> Result<Rig, ApiError> {
+/// A hierarchy error naming the joint's entry: `parents[i]`, or the bind position of a bone
+/// too short.
+fn hierarchy_error(e: &HierarchyError, field: &str) -> ApiError {
+    let path = match (e, e.joint()) {
+        (HierarchyError::BoneLength { .. }, Some(i)) => format!("{field}.bind[{i}].position"),
+        (_, Some(i)) => format!("{field}.parents[{i}]"),
+        (_, None) => format!("{field}.parents"),
+    };
+    ApiError::invalid(path, e.to_string())
+}
+
+fn client_rig(
+    s: &proto::Skeleton,
+    to_server: Conversion,
+    limits: &MotionLimits,
+    field: &str,
+) -> Result<Rig, ApiError> {
     let n = s.joint_names.len();
     if n == 0 || n > MAX_JOINTS {
         return Err(ApiError::invalid(
@@ -435,23 +462,12 @@ fn client_rig(s: &proto::Skeleton, to_server: Conversion, field: &str) -> Result
             ),
         ));
     }
-    let mut parents = Vec::with_capacity(n);
-    for (i, &p) in s.parents.iter().enumerate() {
-        parents.push(match p {
-            -1 => None,
-            p if p >= 0 && (p as usize) < n && p as usize != i => Some(p as usize),
-            _ => {
-                return Err(ApiError::invalid(
-                    format!("{field}.parents[{i}]"),
-                    format!("{p} is not -1 or another joint's index"),
-                ));
-            }
-        });
-    }
+    let parents =
+        hierarchy::parents_from_wire(&s.parents).map_err(|e| hierarchy_error(&e, field))?;
     let mut bind = Vec::with_capacity(n);
     for (i, t) in s.bind.iter().enumerate() {
-        let (p, q) = transform(t, &format!("{field}.bind[{i}]"), &s.joint_names[i])?;
-        bind.push((to_server.point(p), to_server.rotation(q)));
+        let at = format!("{field}.bind[{i}]");
+        bind.push(transform(t, to_server, limits, &at, &s.joint_names[i])?);
     }
     Ok((s.joint_names.clone(), parents, bind))
 }
@@ -563,7 +579,8 @@ mod tests {
             CoordinateSystem::Unity,
             CoordinateSystem::Unreal,
         ] {
-            let mut d = FrameDecoder::new(None, cs, "start.skeleton").unwrap();
+            let mut d =
+                FrameDecoder::new(None, cs, MotionLimits::default(), "start.skeleton").unwrap();
             let pose = d.decode(&rest_frame(cs), "frame").unwrap();
             let skel = Skeleton::default();
             assert!(
@@ -578,7 +595,13 @@ mod tests {
 
     #[test]
     fn bad_frames_name_the_field() {
-        let mut d = FrameDecoder::new(None, CoordinateSystem::Gltf, "start.skeleton").unwrap();
+        let mut d = FrameDecoder::new(
+            None,
+            CoordinateSystem::Gltf,
+            MotionLimits::default(),
+            "start.skeleton",
+        )
+        .unwrap();
         let mut f = rest_frame(CoordinateSystem::Gltf);
         f[3].position.as_mut().unwrap().y = f32::NAN;
         let e = d.decode(&f, "frame").unwrap_err();
@@ -738,9 +761,14 @@ mod tests {
             bind: vec![],
             joint_map: Default::default(),
         };
-        let e = FrameDecoder::new(Some(&s), CoordinateSystem::Gltf, "start.skeleton")
-            .err()
-            .unwrap();
+        let e = FrameDecoder::new(
+            Some(&s),
+            CoordinateSystem::Gltf,
+            MotionLimits::default(),
+            "start.skeleton",
+        )
+        .err()
+        .unwrap();
         assert_eq!(e.field.as_deref(), Some("start.skeleton.parents"));
     }
 
@@ -765,7 +793,12 @@ mod tests {
                 .collect(),
         };
         let new = |s: &proto::Skeleton| {
-            FrameDecoder::new(Some(s), CoordinateSystem::Gltf, "start.skeleton")
+            FrameDecoder::new(
+                Some(s),
+                CoordinateSystem::Gltf,
+                MotionLimits::default(),
+                "start.skeleton",
+            )
         };
         let e = new(&skeleton(&[])).err().unwrap();
         assert_eq!(e.field.as_deref(), Some("start.skeleton.joint_names"));
