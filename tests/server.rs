@@ -489,13 +489,7 @@ async fn bad_inputs_get_clear_statuses_and_the_server_stays_healthy() {
         })
         .await
         .unwrap_err();
-    assert!(
-        matches!(
-            e.code(),
-            tonic::Code::OutOfRange | tonic::Code::ResourceExhausted
-        ),
-        "{e:?}"
-    );
+    assert_eq!(e.code(), tonic::Code::ResourceExhausted, "{e:?}");
     assert!(e.message().contains("too large"), "{}", e.message());
 
     let source = put(&mut c, &f.source_glb).await;
@@ -842,4 +836,480 @@ async fn sigterm_drains_without_losing_a_received_frame() {
     );
     let status = server.wait_exit(Duration::from_secs(30));
     assert!(status.success(), "drained server exits 0: {status:?}");
+}
+
+/// The BadRequest field of a status, if it carries one.
+fn violated_field(e: &tonic::Status) -> Option<String> {
+    use tonic_types::StatusExt;
+    e.get_details_bad_request()
+        .and_then(|b| b.field_violations.first().map(|v| v.field.clone()))
+}
+
+/// A frame of `n` identity joints: over any message limit when `n` is large.
+fn huge_frame(index: u64, n: usize) -> proto::RetargetRequest {
+    let t = proto::Transform {
+        position: Some(proto::Vec3 {
+            x: 1.0,
+            y: 1.0,
+            z: 1.0,
+        }),
+        rotation: Some(proto::Quat {
+            x: 0.0,
+            y: 0.0,
+            z: 0.0,
+            w: 1.0,
+        }),
+    };
+    frame_msg(index, vec![t; n])
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn frame_over_the_message_limit_ends_the_stream_resource_exhausted() {
+    let f = fixtures();
+    let server = Server::start(&["--max-message-bytes", "4MiB"]);
+    let mut c = server.client().await;
+    let (source, target) = (
+        put(&mut c, &f.source_glb).await,
+        put(&mut c, &f.target_glb).await,
+    );
+    let (fps, height, frames) = source_frames();
+    // start, frame 0, a frame over the limit, frame 2.
+    let mut s = open(&mut c, start_msg(&source, &target, fps, height)).await;
+    s.tx.send(frame_msg(0, frames[0].clone())).await.unwrap();
+    s.tx.send(huge_frame(1, 200_000)).await.unwrap();
+    let _ = s.tx.send(frame_msg(2, frames[2].clone())).await;
+    assert_eq!(next_frame(&mut s).await.unwrap().unwrap().index, 0);
+    let e = next_frame(&mut s)
+        .await
+        .expect_err("a non-OK status, never OK after an unanswered frame");
+    assert_eq!(e.code(), tonic::Code::ResourceExhausted, "{e:?}");
+    assert!(e.message().contains("too large"), "{}", e.message());
+    assert_eq!(violated_field(&e).as_deref(), Some("frame"));
+    // The server is fine and serves the next stream.
+    let mut s = open(&mut c, start_msg(&source, &target, fps, height)).await;
+    s.tx.send(frame_msg(0, frames[0].clone())).await.unwrap();
+    assert_eq!(next_frame(&mut s).await.unwrap().unwrap().index, 0);
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn put_scene_over_the_message_limit_is_resource_exhausted_naming_scene() {
+    let server = Server::start(&["--max-message-bytes", "4MiB"]);
+    let mut c = server.client().await;
+    let e = c
+        .put_scene(proto::PutSceneRequest {
+            scene: Some(glb_upload(&vec![0u8; 5 << 20])),
+        })
+        .await
+        .unwrap_err();
+    assert_eq!(e.code(), tonic::Code::ResourceExhausted, "{e:?}");
+    assert!(e.message().contains("too large"), "{}", e.message());
+    assert_eq!(violated_field(&e).as_deref(), Some("scene"));
+}
+
+/// Asserts a problem+json answer with `status` naming `field`.
+async fn assert_problem(r: reqwest::Response, status: u16, field: &str) {
+    assert_eq!(r.status(), status, "{:?}", r.url().to_string());
+    assert_eq!(
+        r.headers()["content-type"],
+        "application/problem+json",
+        "{}",
+        r.url()
+    );
+    let p: serde_json::Value = r.json().await.unwrap();
+    assert_eq!(p["field"], field, "{p}");
+    assert_eq!(p["status"], status, "{p}");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn http_errors_are_problem_json_naming_the_field() {
+    let f = fixtures();
+    let server = Server::start(&["--max-message-bytes", "1MiB"]);
+    let h = &server.http;
+    let glb = || f.source_glb.clone();
+    let r = post(
+        format!("{h}/v1/scenes"),
+        "model/gltf-binary",
+        vec![0u8; 2 << 20],
+        None,
+    )
+    .await;
+    assert_problem(r, 413, "body").await;
+    let r = post(
+        format!("{h}/v1/scenes?unit_scale=abc"),
+        "model/gltf-binary",
+        glb(),
+        None,
+    )
+    .await;
+    assert_problem(r, 400, "unit_scale").await;
+    let r = post(format!("{h}/v1/scenes"), "model/gltf-binary", glb(), None).await;
+    let id = r.json::<serde_json::Value>().await.unwrap()["id"]
+        .as_str()
+        .unwrap()
+        .to_string();
+    let clip = || f.clip_json.clone().into_bytes();
+    for (query, field) in [
+        (format!("source={id}&target={id}&seed=-1"), "seed"),
+        (format!("source={id}&target={id}&height=abc"), "height"),
+        (
+            format!("source={id}&target={id}&foot_lock=maybe"),
+            "foot_lock",
+        ),
+        (format!("source={id}"), "target"),
+    ] {
+        let r = post(
+            format!("{h}/v1/retarget?{query}"),
+            "application/json",
+            clip(),
+            None,
+        )
+        .await;
+        assert_problem(r, 400, field).await;
+    }
+    // A method a route does not serve.
+    let r = reqwest::get(format!("{h}/v1/retarget")).await.unwrap();
+    assert_eq!(r.status(), 405);
+    assert_eq!(r.headers()["content-type"], "application/problem+json");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn spec_and_server_agree_on_edge_cases() {
+    let server = Server::start(&[]);
+    let h = &server.http;
+    let spec = reqwest::get(format!("{h}/openapi.yaml"))
+        .await
+        .unwrap()
+        .text()
+        .await
+        .unwrap();
+    // GET /v1/scenes/0: 400, and documented.
+    let r = reqwest::get(format!("{h}/v1/scenes/0")).await.unwrap();
+    assert_problem(r, 400, "id").await;
+    let get_scene = spec.split("/v1/scenes/{id}:").nth(1).unwrap();
+    let get_scene = get_scene.split("\n  /").next().unwrap();
+    assert!(get_scene.contains("'400':"), "{get_scene}");
+    // {"meshes": []}: refused, and the spec asks for at least one mesh.
+    let r = post(
+        format!("{h}/v1/scenes"),
+        "application/json",
+        br#"{"meshes": []}"#.to_vec(),
+        None,
+    )
+    .await;
+    assert_eq!(r.status(), 400);
+    let doc = spec.split("    MeshDocument:").nth(1).unwrap();
+    assert!(
+        doc.split("\n    M").next().unwrap().contains("minItems: 1"),
+        "{doc}"
+    );
+    // Body `null` for /v1/retarget: refused, and the spec's JSON body is a motion clip object.
+    let r = post(
+        format!("{h}/v1/retarget?source={0}&target={0}", "0".repeat(64)),
+        "application/json",
+        b"null".to_vec(),
+        None,
+    )
+    .await;
+    assert_problem(r, 400, "body").await;
+    assert!(spec.contains("$ref: '#/components/schemas/MotionJson'"));
+}
+
+/// Sets one joint of a frame.
+fn with_joint(
+    mut joints: Vec<proto::Transform>,
+    i: usize,
+    edit: impl FnOnce(&mut proto::Transform),
+) -> Vec<proto::Transform> {
+    edit(&mut joints[i]);
+    joints
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn absurd_input_is_refused_naming_the_field() {
+    let f = fixtures();
+    let server = Server::start(&[]);
+    let h = &server.http;
+    let mut c = server.client().await;
+    let (source, target) = (
+        put(&mut c, &f.source_glb).await,
+        put(&mut c, &f.target_glb).await,
+    );
+    let (fps, height, frames) = source_frames();
+    // A clean stream's first two answers, to compare with.
+    let mut s = open(&mut c, start_msg(&source, &target, fps, height)).await;
+    for i in 0..2 {
+        s.tx.send(frame_msg(i, frames[i as usize].clone()))
+            .await
+            .unwrap();
+    }
+    let clean: Vec<_> = [
+        next_frame(&mut s).await.unwrap().unwrap(),
+        next_frame(&mut s).await.unwrap().unwrap(),
+    ]
+    .to_vec();
+    drop(s);
+    let far = |t: &mut proto::Transform| t.position.as_mut().unwrap().x = 1e30;
+    let hundred_km = |t: &mut proto::Transform| t.position.as_mut().unwrap().x = 1e5;
+    let not_unit = |t: &mut proto::Transform| t.rotation.as_mut().unwrap().w = 2.0;
+    let cases: [(Vec<proto::Transform>, &str); 3] = [
+        (
+            with_joint(frames[1].clone(), 0, far),
+            "frame.joints[0].position",
+        ),
+        (
+            with_joint(frames[1].clone(), 0, hundred_km),
+            "frame.joints[0].position",
+        ),
+        (
+            with_joint(frames[1].clone(), 3, not_unit),
+            "frame.joints[3].rotation",
+        ),
+    ];
+    for (bad, field) in cases {
+        // frame 0 good, frame 1 bad: frame 0 answered as on the clean stream, then the status.
+        let mut s = open(&mut c, start_msg(&source, &target, fps, height)).await;
+        s.tx.send(frame_msg(0, frames[0].clone())).await.unwrap();
+        s.tx.send(frame_msg(1, bad)).await.unwrap();
+        let first = next_frame(&mut s).await.unwrap().unwrap();
+        assert_eq!(first.hips, clean[0].hips);
+        let e = next_frame(&mut s).await.unwrap_err();
+        assert_eq!(e.code(), tonic::Code::InvalidArgument, "{e:?}");
+        assert_eq!(violated_field(&e).as_deref(), Some(field), "{e:?}");
+    }
+    // A refused frame left nothing behind: a new session answers as the clean one did.
+    let mut s = open(&mut c, start_msg(&source, &target, fps, height)).await;
+    for i in 0..2 {
+        s.tx.send(frame_msg(i, frames[i as usize].clone()))
+            .await
+            .unwrap();
+    }
+    for want in &clean {
+        assert_eq!(next_frame(&mut s).await.unwrap().unwrap().hips, want.hips);
+    }
+
+    // REST: a JSON clip whose hips are 1e30 on frame 0.
+    let mut clip: serde_json::Value = serde_json::from_str(&f.clip_json).unwrap();
+    clip["frames"][0]["hips"][0] = serde_json::json!(1e30);
+    let r = post(
+        format!("{h}/v1/retarget?source={source}&target={target}"),
+        "application/json",
+        clip.to_string().into_bytes(),
+        None,
+    )
+    .await;
+    assert_problem(r, 400, "frames[0].hips").await;
+    // An OBJ with 1e38 coordinates.
+    let obj = b"o chair\nv 0 0 0\nv 1e38 0 0\nv 0 0 1\nf 1 2 3\n".to_vec();
+    let r = post(format!("{h}/v1/scenes"), "model/obj", obj, None).await;
+    assert_eq!(r.status(), 400);
+    let p: serde_json::Value = r.json().await.unwrap();
+    assert!(p["detail"].as_str().unwrap().contains("world bound"), "{p}");
+}
+
+/// The canonical rig as a client skeleton: names, parents, bind.
+fn canonical_skeleton() -> proto::Skeleton {
+    use interfacerays::skeleton::{Joint, Skeleton};
+    let skel = Skeleton::default();
+    let g = skel.forward(&skel.rest_pose());
+    proto::Skeleton {
+        joint_names: Joint::NAMES.iter().map(|s| s.to_string()).collect(),
+        parents: Joint::ALL
+            .iter()
+            .map(|j| j.parent().map_or(-1, |p| p.index() as i32))
+            .collect(),
+        bind: g
+            .positions
+            .iter()
+            .map(|p| proto::Transform {
+                position: Some(proto::Vec3 {
+                    x: p.x,
+                    y: p.y,
+                    z: p.z,
+                }),
+                rotation: Some(proto::Quat {
+                    x: 0.0,
+                    y: 0.0,
+                    z: 0.0,
+                    w: 1.0,
+                }),
+            })
+            .collect(),
+        joint_map: Default::default(),
+    }
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn skeleton_hierarchies_are_validated() {
+    let f = fixtures();
+    let server = Server::start(&[]);
+    let mut c = server.client().await;
+    let (source, target) = (
+        put(&mut c, &f.source_glb).await,
+        put(&mut c, &f.target_glb).await,
+    );
+    let (fps, height, frames) = source_frames();
+    let start = |skeleton: proto::Skeleton| {
+        let mut m = start_msg(&source, &target, fps, height);
+        if let Some(proto::retarget_request::Message::Start(s)) = &mut m.message {
+            s.skeleton = Some(skeleton);
+        }
+        m
+    };
+    let mut cycle = canonical_skeleton();
+    cycle.parents[2] = 3;
+    cycle.parents[3] = 2;
+    let mut two_roots = canonical_skeleton();
+    two_roots.parents[5] = -1;
+    let mut zero_bone = canonical_skeleton();
+    // LeftForeArm onto LeftArm: a zero-length canonical bone.
+    let arm = zero_bone.joint_names.iter().position(|n| n == "LeftArm");
+    let fore = zero_bone
+        .joint_names
+        .iter()
+        .position(|n| n == "LeftForeArm");
+    let (arm, fore) = (arm.unwrap(), fore.unwrap());
+    zero_bone.bind[fore] = zero_bone.bind[arm];
+    for (skeleton, field) in [
+        (cycle, "start.skeleton.parents[2]".to_string()),
+        (two_roots, "start.skeleton.parents[5]".to_string()),
+        (zero_bone, format!("start.skeleton.bind[{fore}].position")),
+    ] {
+        let mut s = open(&mut c, start(skeleton)).await;
+        let e = next_frame(&mut s).await.unwrap_err();
+        assert_eq!(e.code(), tonic::Code::InvalidArgument, "{e:?}");
+        assert_eq!(violated_field(&e).as_deref(), Some(field.as_str()), "{e:?}");
+    }
+    // The canonical rig given explicitly is fine.
+    let mut s = open(&mut c, start(canonical_skeleton())).await;
+    s.tx.send(frame_msg(0, frames[0].clone())).await.unwrap();
+    assert_eq!(next_frame(&mut s).await.unwrap().unwrap().index, 0);
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn gzip_uploads_are_decoded_other_encodings_refused() {
+    use std::io::Write;
+    let f = fixtures();
+    let server = Server::start(&[]);
+    let h = &server.http;
+    let mut z = flate2::write::GzEncoder::new(Vec::new(), flate2::Compression::default());
+    z.write_all(&f.source_glb).unwrap();
+    let gz = z.finish().unwrap();
+    let send = |encoding: &'static str, body: Vec<u8>| {
+        reqwest::Client::new()
+            .post(format!("{h}/v1/scenes"))
+            .header("content-type", "model/gltf-binary")
+            .header("content-encoding", encoding)
+            .body(body)
+            .send()
+    };
+    let r = send("gzip", gz.clone()).await.unwrap();
+    assert_eq!(r.status(), 201);
+    let zipped: serde_json::Value = r.json().await.unwrap();
+    let r = post(
+        format!("{h}/v1/scenes"),
+        "model/gltf-binary",
+        f.source_glb.clone(),
+        None,
+    )
+    .await;
+    let plain: serde_json::Value = r.json().await.unwrap();
+    assert_eq!(zipped["id"], plain["id"]);
+    assert_eq!(plain["cached"], true);
+    let r = send("br", gz).await.unwrap();
+    assert_problem(r, 415, "content-encoding").await;
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn same_bytes_over_http_and_grpc_share_one_cache_entry() {
+    let f = fixtures();
+    let server = Server::start(&[]);
+    let r = post(
+        format!("{}/v1/scenes", server.http),
+        "model/gltf-binary",
+        f.source_glb.clone(),
+        None,
+    )
+    .await;
+    assert_eq!(r.status(), 201);
+    let http: serde_json::Value = r.json().await.unwrap();
+    let mut c = server.client().await;
+    // Format left unspecified: sniffed, the same cache key.
+    let r = c
+        .put_scene(proto::PutSceneRequest {
+            scene: Some(glb_upload(&f.source_glb)),
+        })
+        .await
+        .unwrap()
+        .into_inner();
+    assert_eq!(r.id, http["id"].as_str().unwrap());
+    assert!(r.cached, "the HTTP upload's entry is hit");
+    assert_eq!(
+        server
+            .metric("interfacerays_scene_cache_builds_total")
+            .await,
+        1.0
+    );
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn readyz_answers_503_during_the_drain_delay() {
+    let mut server = Server::start(&["--drain-delay", "3s", "--drain-grace", "1s"]);
+    let ready = format!("{}/readyz", server.http);
+    assert_eq!(reqwest::get(&ready).await.unwrap().status(), 200);
+    server.sigterm();
+    let t = Instant::now();
+    let r = loop {
+        let r = reqwest::get(&ready).await.expect("still listening");
+        if r.status() != 200 {
+            break r;
+        }
+        assert!(t.elapsed() < Duration::from_secs(2), "never 503");
+        tokio::time::sleep(Duration::from_millis(20)).await;
+    };
+    assert_eq!(r.status(), 503);
+    assert_eq!(r.headers()["content-type"], "application/problem+json");
+    assert!(t.elapsed() < Duration::from_secs(2));
+    let status = server.wait_exit(Duration::from_secs(30));
+    assert!(status.success(), "{status:?}");
+    assert!(t.elapsed() >= Duration::from_secs(3), "listener held open");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn reflection_serves_v1_and_v1alpha() {
+    let server = Server::start(&[]);
+    let ch = Channel::from_shared(server.grpc.clone())
+        .unwrap()
+        .connect()
+        .await
+        .unwrap();
+    macro_rules! list_services {
+        ($v:ident) => {{
+            use tonic_reflection::pb::$v::{
+                ServerReflectionRequest, server_reflection_client::ServerReflectionClient,
+                server_reflection_request::MessageRequest,
+                server_reflection_response::MessageResponse,
+            };
+            let req = ServerReflectionRequest {
+                host: String::new(),
+                message_request: Some(MessageRequest::ListServices(String::new())),
+            };
+            let mut answers = ServerReflectionClient::new(ch.clone())
+                .server_reflection_info(tokio_stream::iter([req]))
+                .await
+                .unwrap()
+                .into_inner();
+            match answers.message().await.unwrap().unwrap().message_response {
+                Some(MessageResponse::ListServicesResponse(l)) => {
+                    l.service.into_iter().map(|s| s.name).collect::<Vec<_>>()
+                }
+                other => panic!("{other:?}"),
+            }
+        }};
+    }
+    for names in [list_services!(v1), list_services!(v1alpha)] {
+        assert!(
+            names.iter().any(|n| n == "interfacerays.v1.Retargeter"),
+            "{names:?}"
+        );
+    }
 }
