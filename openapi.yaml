@@ -404,7 +404,13 @@ components:
       - quaternion_norm_tolerance
       - max_skeleton_joints
       - min_bone_length_m
+      - max_queue_delay_ms
+      - batch_queue
       properties:
+        batch_queue:
+          type: integer
+          description: Inference rows that may queue across sessions before frames are refused.
+          minimum: 0
         frame_timeout_ms:
           type: integer
           format: int64
@@ -421,6 +427,11 @@ components:
           minimum: 0
         max_message_bytes:
           type: integer
+          minimum: 0
+        max_queue_delay_ms:
+          type: integer
+          format: int64
+          description: Longest a frame waits for a compute thread before it is refused (overload).
           minimum: 0
         max_requests:
           type: integer

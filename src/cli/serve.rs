@@ -151,6 +151,10 @@ pub struct Args {
     /// Threads for per-frame sensing and solving (default: the CPU count).
     #[arg(long, env = "IR_COMPUTE_THREADS")]
     pub compute_threads: Option<usize>,
+    /// Longest a frame may wait for a compute thread; beyond it the frame is refused
+    /// (RESOURCE_EXHAUSTED, Retry-After) instead of answered late.
+    #[arg(long, env = "IR_MAX_QUEUE_DELAY", default_value = "500ms", value_parser = parse_duration)]
+    pub max_queue_delay: Duration,
     /// Send GOAWAY to gRPC connections of this age, so new calls rebalance across replicas;
     /// streams already open on the connection go on (see --max-connection-age-grace).
     #[arg(long, env = "IR_MAX_CONNECTION_AGE", default_value = "10m", value_parser = parse_duration)]
@@ -223,6 +227,7 @@ impl Args {
                 queue_capacity: self.batch_queue,
             },
             compute_threads: self.compute_threads.unwrap_or(d.compute_threads),
+            max_queue_delay: self.max_queue_delay,
             max_connection_age: self.max_connection_age,
             max_connection_age_grace: self.max_connection_age_grace,
             keepalive_interval: self.keepalive,

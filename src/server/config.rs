@@ -50,6 +50,8 @@ pub struct ServerConfig {
     pub batch: BatchConfig,
     /// Threads for sensing and solving (the per-frame CPU work outside inference).
     pub compute_threads: usize,
+    /// Longest a frame waits for a compute thread before it is refused RESOURCE_EXHAUSTED.
+    pub max_queue_delay: Duration,
     /// GOAWAY after this age: new calls go elsewhere, open streams continue.
     pub max_connection_age: Duration,
     /// Hard close this long after the GOAWAY; long (24 h) so no live stream is cut.
@@ -86,6 +88,7 @@ impl Default for ServerConfig {
             scene_limits: SceneLimits::default(),
             batch: BatchConfig::default(),
             compute_threads: std::thread::available_parallelism().map_or(2, |n| n.get()),
+            max_queue_delay: Duration::from_millis(500),
             max_connection_age: Duration::from_secs(600),
             max_connection_age_grace: Duration::from_secs(24 * 3600),
             keepalive_interval: Duration::from_secs(30),

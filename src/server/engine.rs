@@ -41,15 +41,24 @@ pub struct Engine {
     model: Arc<dyn Generator>,
     batcher: Batcher<Condition, Generated>,
     compute: Arc<Semaphore>,
+    /// Longest wait for a compute thread; beyond it the frame is refused, not answered late.
+    max_queue_delay: Duration,
     retry_after: Duration,
+}
+
+/// Sizing of the compute side: threads, how long a frame may wait for one, Retry-After.
+#[derive(Clone, Copy, Debug)]
+pub struct ComputeConfig {
+    pub threads: usize,
+    pub max_queue_delay: Duration,
+    pub retry_after: Duration,
 }
 
 impl Engine {
     pub fn new(
         model: Arc<dyn Generator>,
         batch: BatchConfig,
-        compute_threads: usize,
-        retry_after: Duration,
+        compute: ComputeConfig,
         metrics: Arc<Metrics>,
     ) -> Engine {
         let m = model.clone();
@@ -63,8 +72,9 @@ impl Engine {
         Engine {
             model,
             batcher,
-            compute: Arc::new(Semaphore::new(compute_threads.max(1))),
-            retry_after,
+            compute: Arc::new(Semaphore::new(compute.threads.max(1))),
+            max_queue_delay: compute.max_queue_delay,
+            retry_after: compute.retry_after,
         }
     }
 
@@ -72,16 +82,28 @@ impl Engine {
         self.model.info()
     }
 
-    /// Run `f` on the blocking pool, at most `compute_threads` at a time.
+    /// Run `f` on the blocking pool, at most `compute_threads` at a time. A frame that would
+    /// wait longer than `max_queue_delay` for a thread is refused (RESOURCE_EXHAUSTED with
+    /// Retry-After): under overload a real-time client gets a fast, clear answer instead of
+    /// ever later ones.
     pub async fn compute<T: Send + 'static>(
         &self,
         f: impl FnOnce() -> T + Send + 'static,
     ) -> Result<T, ApiError> {
-        let _permit = self
-            .compute
-            .clone()
-            .acquire_owned()
+        let wait = tokio::time::timeout(self.max_queue_delay, self.compute.clone().acquire_owned());
+        let _permit = wait
             .await
+            .map_err(|_| {
+                ApiError::new(
+                    ErrorKind::ResourceExhausted,
+                    format!(
+                        "server is overloaded: no compute thread free within {:?} \
+                         (--max-queue-delay); retry later or on another replica",
+                        self.max_queue_delay
+                    ),
+                )
+                .with_retry_after(self.retry_after)
+            })?
             .map_err(|_| ApiError::new(ErrorKind::Unavailable, "compute pool closed"))?;
         tokio::task::spawn_blocking(f)
             .await

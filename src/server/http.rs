@@ -635,6 +635,10 @@ pub struct Limits {
     pub max_skeleton_joints: usize,
     /// Shortest canonical bone (metres) in a client skeleton's bind pose.
     pub min_bone_length_m: f32,
+    /// Longest a frame waits for a compute thread before it is refused (overload).
+    pub max_queue_delay_ms: u64,
+    /// Inference rows that may queue across sessions before frames are refused.
+    pub batch_queue: usize,
 }
 
 /// Model and server information.
@@ -681,6 +685,8 @@ async fn info(State(st): St) -> Json<Info> {
             quaternion_norm_tolerance: crate::motion::limits::QUAT_NORM_TOLERANCE,
             max_skeleton_joints: super::wire::MAX_JOINTS,
             min_bone_length_m: crate::motion::hierarchy::MIN_BONE_LENGTH,
+            max_queue_delay_ms: c.max_queue_delay.as_millis() as u64,
+            batch_queue: c.batch.queue_capacity,
         },
         coordinate_systems: ["GLTF", "UNITY", "UNREAL"].map(String::from).to_vec(),
         sessions_active: st.sessions_active(),

@@ -110,13 +110,12 @@ impl AppState {
             cfg.motion_limits,
             metrics.clone(),
         );
-        let engine = Engine::new(
-            model,
-            cfg.batch,
-            cfg.compute_threads,
-            cfg.retry_after,
-            metrics.clone(),
-        );
+        let compute = engine::ComputeConfig {
+            threads: cfg.compute_threads,
+            max_queue_delay: cfg.max_queue_delay,
+            retry_after: cfg.retry_after,
+        };
+        let engine = Engine::new(model, cfg.batch, compute, metrics.clone());
         AppState {
             sessions: Arc::new(Semaphore::new(cfg.max_sessions.max(1))),
             cfg,
