@@ -1313,3 +1313,53 @@ async fn reflection_serves_v1_and_v1alpha() {
         );
     }
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn overload_is_refused_fast_not_answered_late() {
+    let f = fixtures();
+    // One compute thread and no queueing: any frame that finds it busy is refused.
+    let server = Server::start(&["--compute-threads", "1", "--max-queue-delay", "0s"]);
+    let mut c = server.client().await;
+    let (source, target) = (
+        put(&mut c, &f.source_glb).await,
+        put(&mut c, &f.target_glb).await,
+    );
+    let (fps, height, frames) = source_frames();
+    let mut streams = Vec::new();
+    for _ in 0..16 {
+        let s = open(&mut c, start_msg(&source, &target, fps, height)).await;
+        for i in 0..30u64 {
+            // A stream refused early has dropped its request half: the rest need not go.
+            if s.tx
+                .send(frame_msg(i, frames[i as usize].clone()))
+                .await
+                .is_err()
+            {
+                break;
+            }
+        }
+        streams.push(s);
+    }
+    let mut refused = 0;
+    for mut s in streams {
+        let mut got = Vec::new();
+        let end = loop {
+            match next_frame(&mut s).await {
+                Ok(Some(f)) => got.push(f.index),
+                Ok(None) => break None,
+                Err(e) => break Some(e),
+            }
+            if got.len() == 30 {
+                break None;
+            }
+        };
+        assert_eq!(got, (0..got.len() as u64).collect::<Vec<_>>(), "in order");
+        if let Some(e) = end {
+            assert_eq!(e.code(), tonic::Code::ResourceExhausted, "{e:?}");
+            assert!(e.message().contains("overloaded"), "{}", e.message());
+            assert!(e.metadata().get("retry-after").is_some());
+            refused += 1;
+        }
+    }
+    assert!(refused > 0, "16 bursting streams on one compute thread");
+}
