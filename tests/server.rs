@@ -904,6 +904,20 @@ async fn put_scene_over_the_message_limit_is_resource_exhausted_naming_scene() {
     assert_eq!(e.code(), tonic::Code::ResourceExhausted, "{e:?}");
     assert!(e.message().contains("too large"), "{}", e.message());
     assert_eq!(violated_field(&e).as_deref(), Some("scene"));
+    // RetargetClip, as every unary call.
+    let frames = match huge_frame(0, 200_000).message {
+        Some(proto::retarget_request::Message::Frame(f)) => vec![f],
+        _ => unreachable!(),
+    };
+    let e = c
+        .retarget_clip(proto::RetargetClipRequest {
+            start: None,
+            frames,
+        })
+        .await
+        .unwrap_err();
+    assert_eq!(e.code(), tonic::Code::ResourceExhausted, "{e:?}");
+    assert_eq!(violated_field(&e).as_deref(), Some("frames"));
 }
 
 /// Asserts a problem+json answer with `status` naming `field`.

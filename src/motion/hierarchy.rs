@@ -129,6 +129,38 @@ pub fn check_bones(map: &JointMap, bind: &[Vec3]) -> Result<(), HierarchyError> 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    /// An independent answer: one root, and every joint reached from it over child links.
+    fn is_one_tree(parents: &[Option<usize>]) -> bool {
+        let n = parents.len();
+        if parents.iter().any(|p| p.is_some_and(|p| p >= n)) {
+            return false;
+        }
+        let roots: Vec<usize> = (0..n).filter(|&j| parents[j].is_none()).collect();
+        if n > 0 && roots.len() != 1 {
+            return false;
+        }
+        let mut reached = vec![false; n];
+        let mut todo = roots;
+        while let Some(j) = todo.pop() {
+            reached[j] = true;
+            todo.extend((0..n).filter(|&c| parents[c] == Some(j) && !reached[c]));
+        }
+        reached.iter().all(|&r| r)
+    }
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(2048))]
+        /// `validate` accepts exactly the trees, on random parent arrays (out-of-range entries,
+        /// self-parents, several roots and cycles included).
+        #[test]
+        fn validate_accepts_exactly_the_trees(
+            raw in prop::collection::vec(prop::option::weighted(0.9, 0usize..12), 0..10),
+        ) {
+            prop_assert_eq!(validate(&raw).is_ok(), is_one_tree(&raw), "{:?}", raw);
+        }
+    }
 
     #[test]
     fn one_tree_with_one_root() {

@@ -284,6 +284,36 @@ pub fn write<W: Write>(skeleton: &Skeleton, fps: f32, poses: &[Pose], w: W) -> i
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        #![proptest_config(ProptestConfig::with_cases(2048))]
+        /// The reader answers every mutation of a valid clip with a clip or an error, never a
+        /// panic; what it accepts holds finite hips and unit rotations.
+        #[test]
+        fn reader_never_panics_on_mutated_clips(
+            edits in prop::collection::vec((any::<prop::sample::Index>(), prop::sample::select(
+                vec!["", "0", "-", "1e39", "NaN", "[", "]", "{", "}", ",", "\"", "null", "9999999999"],
+            )), 1..4),
+        ) {
+            let (s, poses) = sample();
+            let mut buf = Vec::new();
+            write(&s, 30.0, &poses, &mut buf).unwrap();
+            let mut text = String::from_utf8(buf).unwrap();
+            for (at, with) in edits {
+                let i = at.index(text.len());
+                if text.is_char_boundary(i) && text.is_char_boundary(i + 1) {
+                    text.replace_range(i..i + 1, with);
+                }
+            }
+            if let Ok(c) = read(&text) {
+                for p in &c.poses {
+                    prop_assert!(p.hips.is_finite());
+                    prop_assert!(p.rotations.iter().all(|q| q.is_normalized()));
+                }
+            }
+        }
+    }
 
     fn sample() -> (Skeleton, Vec<Pose>) {
         let s = Skeleton::new(1.7);

@@ -19,9 +19,11 @@ impl<T: DeserializeOwned> FromRequestParts<Arc<AppState>> for Params<T> {
 
     async fn from_request_parts(
         parts: &mut Parts,
-        _: &Arc<AppState>,
+        st: &Arc<AppState>,
     ) -> Result<Self, Self::Rejection> {
-        parse_query(parts.uri.query().unwrap_or("")).map(Params)
+        parse_query(parts.uri.query().unwrap_or(""))
+            .map(Params)
+            .map_err(|e| counted(st, e))
     }
 }
 
@@ -49,27 +51,37 @@ impl FromRequest<Arc<AppState>> for Body {
     type Rejection = ApiError;
 
     async fn from_request(req: Request, st: &Arc<AppState>) -> Result<Self, Self::Rejection> {
-        let limit = st.cfg.max_message_bytes;
-        let encoding = req
-            .headers()
-            .get(header::CONTENT_ENCODING)
-            .map(|v| v.to_str().unwrap_or("?").trim().to_ascii_lowercase());
-        let bytes = Bytes::from_request(req, st).await.map_err(|e| {
-            if e.status() == axum::http::StatusCode::PAYLOAD_TOO_LARGE {
-                too_large(limit)
-            } else {
-                ApiError::invalid("body", format!("could not read the body: {e}"))
-            }
-        })?;
-        match encoding.as_deref() {
-            None | Some("" | "identity") => Ok(Body(bytes)),
-            Some("gzip" | "x-gzip") => gunzip(&bytes, limit).map(Body),
-            Some(other) => Err(ApiError::new(
-                ErrorKind::UnsupportedMediaType,
-                format!("Content-Encoding '{other}' is not supported: send gzip or none"),
-            )
-            .with_field("content-encoding")),
+        read_body(req, st).await.map_err(|e| counted(st, e))
+    }
+}
+
+/// A refusal, counted in the error metrics as the handlers' are.
+fn counted(st: &AppState, e: ApiError) -> ApiError {
+    st.metrics.error("http", e.grpc_code());
+    e
+}
+
+async fn read_body(req: Request, st: &Arc<AppState>) -> Result<Body, ApiError> {
+    let limit = st.cfg.max_message_bytes;
+    let encoding = req
+        .headers()
+        .get(header::CONTENT_ENCODING)
+        .map(|v| v.to_str().unwrap_or("?").trim().to_ascii_lowercase());
+    let bytes = Bytes::from_request(req, st).await.map_err(|e| {
+        if e.status() == axum::http::StatusCode::PAYLOAD_TOO_LARGE {
+            too_large(limit)
+        } else {
+            ApiError::invalid("body", format!("could not read the body: {e}"))
         }
+    })?;
+    match encoding.as_deref() {
+        None | Some("" | "identity") => Ok(Body(bytes)),
+        Some("gzip" | "x-gzip") => gunzip(&bytes, limit).map(Body),
+        Some(other) => Err(ApiError::new(
+            ErrorKind::UnsupportedMediaType,
+            format!("Content-Encoding '{other}' is not supported: send gzip or none"),
+        )
+        .with_field("content-encoding")),
     }
 }
 

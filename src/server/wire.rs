@@ -572,6 +572,51 @@ mod tests {
             .collect()
     }
 
+    /// Floats as a client may send them: ordinary, huge, tiny, NaN and infinite.
+    fn wire_float() -> impl proptest::strategy::Strategy<Value = f32> {
+        use proptest::prelude::*;
+        prop_oneof![
+            4 => -2.0f32..2.0,
+            1 => prop::sample::select(vec![
+                f32::NAN, f32::INFINITY, -f32::INFINITY, 1e30, -1e30, 1e5, 0.0, f32::MIN_POSITIVE,
+            ]),
+            1 => any::<f32>(),
+        ]
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(1024))]
+        /// A rest frame with random joints overwritten: the decoder answers a pose inside the
+        /// limits or an error naming one joint, never a panic.
+        #[test]
+        fn stream_frames_decode_or_name_a_joint(
+            edits in proptest::collection::vec(
+                (0..JOINT_COUNT, proptest::array::uniform7(wire_float())), 1..4),
+        ) {
+            let mut d = FrameDecoder::new(
+                None, CoordinateSystem::Unreal, MotionLimits::default(), "start.skeleton",
+            ).unwrap();
+            let mut joints = rest_frame(CoordinateSystem::Unreal);
+            for (j, v) in edits {
+                joints[j] = proto::Transform {
+                    position: Some(proto::Vec3 { x: v[0], y: v[1], z: v[2] }),
+                    rotation: Some(proto::Quat { x: v[3], y: v[4], z: v[5], w: v[6] }),
+                };
+            }
+            match d.decode(&joints, "frame") {
+                Ok(pose) => {
+                    proptest::prop_assert!(pose.hips.is_finite());
+                    proptest::prop_assert!(pose.hips.abs().max_element() <= 1000.0);
+                    proptest::prop_assert!(pose.rotations.iter().all(|q| q.is_finite()));
+                }
+                Err(e) => {
+                    let f = e.field.unwrap_or_default();
+                    proptest::prop_assert!(f.starts_with("frame.joints["), "{}", f);
+                }
+            }
+        }
+    }
+
     #[test]
     fn canonical_frames_decode_in_every_coordinate_system() {
         for cs in [
