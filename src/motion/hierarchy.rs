@@ -151,7 +151,7 @@ mod tests {
     }
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(2048))]
+        #![proptest_config(ProptestConfig::with_cases(crate::motion::proptest_cases(2048)))]
         /// `validate` accepts exactly the trees, on random parent arrays (out-of-range entries,
         /// self-parents, several roots and cycles included).
         #[test]

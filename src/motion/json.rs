@@ -287,7 +287,7 @@ mod tests {
     use proptest::prelude::*;
 
     proptest! {
-        #![proptest_config(ProptestConfig::with_cases(2048))]
+        #![proptest_config(ProptestConfig::with_cases(crate::motion::proptest_cases(2048)))]
         /// The reader answers every mutation of a valid clip with a clip or an error, never a
         /// panic; what it accepts holds finite hips and unit rotations.
         #[test]

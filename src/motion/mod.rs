@@ -17,6 +17,15 @@ pub mod json;
 pub mod limits;
 pub mod rig;
 
+/// Cases for a property test: `PROPTEST_CASES` when set (long runs), else `default` (CI).
+#[cfg(test)]
+pub(crate) fn proptest_cases(default: u32) -> u32 {
+    std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
+
 #[cfg(test)]
 mod mapping_tests;
 #[cfg(test)]

@@ -585,7 +585,9 @@ mod tests {
     }
 
     proptest::proptest! {
-        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(1024))]
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(
+            crate::motion::proptest_cases(1024),
+        ))]
         /// A rest frame with random joints overwritten: the decoder answers a pose inside the
         /// limits or an error naming one joint, never a panic.
         #[test]
