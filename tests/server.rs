@@ -1377,3 +1377,57 @@ async fn overload_is_refused_fast_not_answered_late() {
     }
     assert!(refused > 0, "16 bursting streams on one compute thread");
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn malformed_messages_at_each_position_end_the_stream_naming_them() {
+    let f = fixtures();
+    let server = Server::start(&[]);
+    let mut c = server.client().await;
+    let (source, target) = (
+        put(&mut c, &f.source_glb).await,
+        put(&mut c, &f.target_glb).await,
+    );
+    let (fps, height, frames) = source_frames();
+    let empty = proto::RetargetRequest { message: None };
+    // First position: an empty message.
+    let mut s = open(&mut c, empty.clone()).await;
+    let e = next_frame(&mut s).await.unwrap_err();
+    assert_eq!(e.code(), tonic::Code::InvalidArgument, "{e:?}");
+    assert_eq!(violated_field(&e).as_deref(), Some("start"));
+    // Later positions: a second `start`, an empty message; each after frame 0's answer.
+    let second_start = start_msg(&source, &target, fps, height);
+    for (bad, field) in [(second_start, "start"), (empty, "frame")] {
+        let mut s = open(&mut c, start_msg(&source, &target, fps, height)).await;
+        s.tx.send(frame_msg(0, frames[0].clone())).await.unwrap();
+        s.tx.send(bad).await.unwrap();
+        assert_eq!(next_frame(&mut s).await.unwrap().unwrap().index, 0);
+        let e = next_frame(&mut s).await.unwrap_err();
+        assert_eq!(e.code(), tonic::Code::InvalidArgument, "{e:?}");
+        assert_eq!(violated_field(&e).as_deref(), Some(field), "{e:?}");
+    }
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_stalled_client_is_ended_deadline_exceeded_after_its_answers() {
+    let f = fixtures();
+    let server = Server::start(&["--idle-timeout", "1s"]);
+    let mut c = server.client().await;
+    let (source, target) = (
+        put(&mut c, &f.source_glb).await,
+        put(&mut c, &f.target_glb).await,
+    );
+    let (fps, height, frames) = source_frames();
+    let mut s = open(&mut c, start_msg(&source, &target, fps, height)).await;
+    s.tx.send(frame_msg(0, frames[0].clone())).await.unwrap();
+    assert_eq!(next_frame(&mut s).await.unwrap().unwrap().index, 0);
+    // Then nothing, with the stream left open.
+    let t = Instant::now();
+    let e = next_frame(&mut s).await.unwrap_err();
+    assert_eq!(e.code(), tonic::Code::DeadlineExceeded, "{e:?}");
+    assert!(t.elapsed() < Duration::from_secs(5), "{:?}", t.elapsed());
+    let t = Instant::now();
+    while server.metric("interfacerays_sessions_active").await != 0.0 {
+        assert!(t.elapsed() < Duration::from_secs(5), "session not freed");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+}
