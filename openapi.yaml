@@ -86,12 +86,14 @@ paths:
         required: true
         schema:
           type: string
+          pattern: ^[0-9a-f]{64}$
       - name: target
         in: query
         description: Target scene id.
         required: true
         schema:
           type: string
+          pattern: ^[0-9a-f]{64}$
       - name: label_rules
         in: query
         description: Label remapping rules, e.g. `desk=board,chair=null`.
@@ -115,6 +117,8 @@ paths:
         schema:
           type: number
           format: float
+          maximum: 3
+          minimum: 0.5
       - name: method
         in: query
         description: |-
@@ -123,6 +127,7 @@ paths:
         required: false
         schema:
           type: string
+          pattern: ^(faithful|paper)$
       - name: foot_lock
         in: query
         description: Pin planted toes (no foot sliding); default true. `false` for deliberate slides.
@@ -135,12 +140,14 @@ paths:
         required: false
         schema:
           type: string
+          pattern: ^(cm|m|fit)$
       - name: bvh_up
         in: query
         description: 'BVH up axis: `y` (default) or `z`.'
         required: false
         schema:
           type: string
+          pattern: ^[yYzZ]$
       requestBody:
         description: 'The source clip: motion JSON (canonical poses) or a BVH file of any supported rig'
         content:
@@ -217,18 +224,22 @@ paths:
         schema:
           type: number
           format: float
+          maximum: 1000
+          exclusiveMinimum: 0
       - name: up_axis
         in: query
         description: 'Up axis of the file: `y` (default) or `z`.'
         required: false
         schema:
           type: string
+          pattern: ^[yYzZ]$
       - name: label
         in: query
-        description: Label for nodes that name none (chair, desk, bed, board, ground).
+        description: 'Label for nodes that name none (chair, desk, bed, board, ground; `null`: not furniture).'
         required: false
         schema:
           type: string
+          pattern: ^(chair|desk|bed|board|ground|null)$
       - name: coordinate_system
         in: query
         description: |-
@@ -238,6 +249,7 @@ paths:
         required: false
         schema:
           type: string
+          pattern: ^(gltf|unity|unreal|GLTF|UNITY|UNREAL)$
       requestBody:
         description: A GLB, a glTF with embedded buffers, an OBJ, or a mesh JSON document
         content:
@@ -309,6 +321,7 @@ paths:
         required: true
         schema:
           type: string
+          pattern: ^[0-9a-f]{64}$
       responses:
         '200':
           description: Cached
@@ -348,6 +361,35 @@ paths:
                 $ref: '#/components/schemas/Problem'
 components:
   schemas:
+    CanonicalJoint:
+      type: string
+      description: A canonical joint name (`skeleton::Joint`).
+      enum:
+      - Hips
+      - Spine
+      - Spine1
+      - Spine2
+      - Neck
+      - Head
+      - HeadEnd
+      - LeftShoulder
+      - LeftArm
+      - LeftForeArm
+      - LeftHand
+      - LeftHandEnd
+      - RightShoulder
+      - RightArm
+      - RightForeArm
+      - RightHand
+      - RightHandEnd
+      - LeftUpLeg
+      - LeftLeg
+      - LeftFoot
+      - LeftToeBase
+      - RightUpLeg
+      - RightLeg
+      - RightFoot
+      - RightToeBase
     Info:
       type: object
       description: Model and server information.
@@ -497,23 +539,21 @@ components:
         label:
           type: string
           description: chair, desk, bed, board or ground.
+          pattern: ^(chair|desk|bed|board|ground)$
         name:
           type: string
         positions:
           type: array
           items:
-            type: array
-            items:
-              type: number
-              format: float
+            $ref: '#/components/schemas/Point3'
+          description: Vertex positions (metres), within the world bound (`/v1/info` limits).
+          minItems: 1
         triangles:
           type: array
           items:
-            type: array
-            items:
-              type: integer
-              format: int32
-              minimum: 0
+            $ref: '#/components/schemas/Triangle'
+          description: Vertex indices per triangle, each below the number of positions.
+          minItems: 1
       additionalProperties: false
     MotionJson:
       type: object
@@ -542,13 +582,16 @@ components:
           - 'null'
           format: float
           description: Character height in metres (default 1.8).
+          maximum: 3
+          minimum: 0.5
         joints:
           type: array
           items:
-            type: string
+            $ref: '#/components/schemas/CanonicalJoint'
           description: 'The 25 canonical joint names, each once: the order of every frame''s rotations.'
           maxItems: 25
           minItems: 25
+          uniqueItems: true
     MotionJsonFrame:
       type: object
       description: One frame of a motion JSON clip.
@@ -559,19 +602,24 @@ components:
         hips:
           type: array
           items:
-            type: number
-            format: float
+            $ref: '#/components/schemas/WorldCoordinate'
           description: Pelvis world position (metres), within the world bound (`/v1/info` limits).
+          maxItems: 3
+          minItems: 3
         rotations:
           type: array
           items:
-            type: array
-            items:
-              type: number
-              format: float
+            $ref: '#/components/schemas/QuatJson'
           description: One quaternion `[x, y, z, w]` per joint of `joints`; non-unit ones are normalised.
           maxItems: 25
           minItems: 25
+    Point3:
+      type: array
+      items:
+        $ref: '#/components/schemas/WorldCoordinate'
+      description: A vertex position `[x, y, z]` in metres.
+      maxItems: 3
+      minItems: 3
     Problem:
       type: object
       description: RFC 9457 problem details, with the extension member `field`.
@@ -620,6 +668,19 @@ components:
           description: 'Content id: use it as `source` / `target`.'
         scene:
           $ref: '#/components/schemas/SceneSummary'
+    QuatComponent:
+      type: number
+      format: float
+      description: A quaternion component.
+      maximum: 2
+      minimum: -2
+    QuatJson:
+      type: array
+      items:
+        $ref: '#/components/schemas/QuatComponent'
+      description: A quaternion `[x, y, z, w]`, not zero.
+      maxItems: 4
+      minItems: 4
     SceneSummary:
       type: object
       description: What a scene is, for clients (`GET /v1/scenes/{id}`, `PutSceneResponse.info`).
@@ -672,3 +733,18 @@ components:
         triangles:
           type: integer
           minimum: 0
+    Triangle:
+      type: array
+      items:
+        type: integer
+        format: int32
+        minimum: 0
+      description: 'A triangle: three indices into `positions`.'
+      maxItems: 3
+      minItems: 3
+    WorldCoordinate:
+      type: number
+      format: float
+      description: A position coordinate in metres, within the default world bound.
+      maximum: 1000
+      minimum: -1000

@@ -113,14 +113,18 @@ fn count(st: &AppState, e: ApiError) -> ApiError {
 #[into_params(parameter_in = Query)]
 pub struct SceneParams {
     /// Metres per file unit (default 1).
+    #[param(exclusive_minimum = 0.0, maximum = 1000.0)]
     unit_scale: Option<f32>,
     /// Up axis of the file: `y` (default) or `z`.
+    #[param(pattern = "^[yYzZ]$")]
     up_axis: Option<String>,
-    /// Label for nodes that name none (chair, desk, bed, board, ground).
+    /// Label for nodes that name none (chair, desk, bed, board, ground; `null`: not furniture).
+    #[param(pattern = "^(chair|desk|bed|board|ground|null)$")]
     label: Option<String>,
     /// Axes and unit of a mesh JSON document: `gltf` (default: metres, Y up, right-handed),
     /// `unity` or `unreal` (as the gRPC CoordinateSystem), converted to glTF on the way in.
     /// Files keep their own convention (use `unit_scale` and `up_axis`).
+    #[param(pattern = "^(gltf|unity|unreal|GLTF|UNITY|UNREAL)$")]
     coordinate_system: Option<String>,
 }
 
@@ -161,8 +165,13 @@ pub struct MeshJson {
     #[serde(default)]
     pub name: String,
     /// chair, desk, bed, board or ground.
+    #[schema(pattern = "^(chair|desk|bed|board|ground)$")]
     pub label: String,
+    /// Vertex positions (metres), within the world bound (`/v1/info` limits).
+    #[schema(min_items = 1, value_type = Vec<Point3>)]
     pub positions: Vec<[f32; 3]>,
+    /// Vertex indices per triangle, each below the number of positions.
+    #[schema(min_items = 1, value_type = Vec<Triangle>)]
     pub triangles: Vec<[u32; 3]>,
 }
 
@@ -198,6 +207,8 @@ fn scene_upload(headers: &HeaderMap, p: &SceneParams, body: Bytes) -> Result<Upl
         .map(|s| parse_coordinate_system(s, "coordinate_system"))
         .transpose()?
         .unwrap_or_default();
+    // Every parameter is checked, also those a mesh document does not use.
+    let options = import_options(p)?;
     let ct = content_type(headers);
     let format = match ct.as_str() {
         "model/gltf-binary" => Some(Format::Glb),
@@ -213,7 +224,15 @@ fn scene_upload(headers: &HeaderMap, p: &SceneParams, body: Bytes) -> Result<Upl
                     .map_err(|e| ApiError::invalid("body", format!("not a mesh document: {e}")))?;
                 let mut meshes = Vec::with_capacity(doc.meshes.len());
                 for (i, m) in doc.meshes.into_iter().enumerate() {
-                    let label = parse_label(&m.label, &format!("meshes[{i}].label"))?;
+                    let at = format!("meshes[{i}].label");
+                    let label = Some(parse_label(&m.label, &at)?)
+                        .filter(|&l| l != Label::Null)
+                        .ok_or_else(|| {
+                            ApiError::invalid(
+                                &at,
+                                "set a furniture label (chair, desk, bed, board or ground)",
+                            )
+                        })?;
                     let mut mesh = Mesh::new(
                         if m.name.is_empty() {
                             format!("mesh {i}")
@@ -254,13 +273,16 @@ fn scene_upload(headers: &HeaderMap, p: &SceneParams, body: Bytes) -> Result<Upl
             ),
         ));
     }
-    let scale = p.unit_scale.unwrap_or(1.0);
-    if !(scale.is_finite() && scale > 0.0) {
-        return Err(ApiError::invalid(
-            "unit_scale",
-            format!("must be finite and positive, got {scale}"),
-        ));
-    }
+    Ok(Upload::File {
+        bytes: body,
+        format,
+        options,
+    })
+}
+
+/// The file import options of the query: `unit_scale`, `up_axis`, `label`.
+fn import_options(p: &SceneParams) -> Result<ImportOptions, ApiError> {
+    let scale = super::wire::unit_scale(p.unit_scale.unwrap_or(1.0), "unit_scale")?;
     let up_axis = match p.up_axis.as_deref() {
         None => UpAxis::Y,
         Some(s) => s
@@ -272,15 +294,11 @@ fn scene_upload(headers: &HeaderMap, p: &SceneParams, body: Bytes) -> Result<Upl
         .as_deref()
         .map(|s| parse_label(s, "label"))
         .transpose()?;
-    Ok(Upload::File {
-        bytes: body,
-        format,
-        options: ImportOptions {
-            scale,
-            up_axis,
-            label,
-            ..ImportOptions::default()
-        },
+    Ok(ImportOptions {
+        scale,
+        up_axis,
+        label,
+        ..ImportOptions::default()
     })
 }
 
@@ -338,7 +356,7 @@ async fn put_scene(
 #[utoipa::path(
     get,
     path = "/v1/scenes/{id}",
-    params(("id" = String, Path, description = "Scene content id (64 hex digits)")),
+    params(("id" = String, Path, description = "Scene content id (64 hex digits)", pattern = "^[0-9a-f]{64}$")),
     responses(
         (status = 200, description = "Cached", body = SceneSummary),
         (status = 400, description = "Not a scene id (64 lower-case hex digits)", body = Problem, content_type = "application/problem+json"),
@@ -357,8 +375,10 @@ async fn get_scene(State(st): St, Path(id): Path<String>) -> Result<Json<SceneSu
 #[into_params(parameter_in = Query)]
 pub struct RetargetParams {
     /// Source scene id (from `POST /v1/scenes`).
+    #[param(pattern = "^[0-9a-f]{64}$")]
     source: String,
     /// Target scene id.
+    #[param(pattern = "^[0-9a-f]{64}$")]
     target: String,
     /// Label remapping rules, e.g. `desk=board,chair=null`.
     label_rules: Option<String>,
@@ -366,15 +386,19 @@ pub struct RetargetParams {
     seed: Option<u64>,
     /// Character height in metres, 0.5 to 3 (default: the JSON clip's, or measured from the BVH
     /// bind pose, joints and End Sites, when that lies in 0.5 to 3 m, else 1.8).
+    #[param(minimum = 0.5, maximum = 3.0)]
     height: Option<f32>,
     /// `faithful` (default): keep the performer's pose wherever the target allows it; `paper`:
     /// the generated key pose leads (the paper's pipeline).
+    #[param(pattern = "^(faithful|paper)$")]
     method: Option<String>,
     /// Pin planted toes (no foot sliding); default true. `false` for deliberate slides.
     foot_lock: Option<bool>,
     /// BVH length unit: `cm` (default), `m`, or `fit` (scale to `height`).
+    #[param(pattern = "^(cm|m|fit)$")]
     bvh_unit: Option<String>,
     /// BVH up axis: `y` (default) or `z`.
+    #[param(pattern = "^[yYzZ]$")]
     bvh_up: Option<String>,
 }
 
@@ -467,10 +491,11 @@ pub struct MotionJson {
     #[schema(minimum = 10, maximum = 240)]
     fps: f32,
     /// Character height in metres (default 1.8).
+    #[schema(minimum = 0.5, maximum = 3.0)]
     height: Option<f32>,
     /// The 25 canonical joint names, each once: the order of every frame's rotations.
-    #[schema(min_items = 25, max_items = 25)]
-    joints: Vec<String>,
+    #[schema(schema_with = joint_list)]
+    joints: Vec<CanonicalJoint>,
     #[schema(min_items = 1)]
     frames: Vec<MotionJsonFrame>,
 }
@@ -480,10 +505,85 @@ pub struct MotionJson {
 #[allow(dead_code)]
 pub struct MotionJsonFrame {
     /// Pelvis world position (metres), within the world bound (`/v1/info` limits).
-    hips: [f32; 3],
+    #[schema(min_items = 3, max_items = 3)]
+    hips: Vec<WorldCoordinate>,
     /// One quaternion `[x, y, z, w]` per joint of `joints`; non-unit ones are normalised.
     #[schema(min_items = 25, max_items = 25)]
-    rotations: Vec<[f32; 4]>,
+    rotations: Vec<QuatJson>,
+}
+
+/// The 25 canonical joint names, each once (utoipa's attributes cannot say `uniqueItems`).
+fn joint_list() -> utoipa::openapi::schema::Array {
+    utoipa::openapi::schema::ArrayBuilder::new()
+        .items(utoipa::openapi::Ref::from_schema_name("CanonicalJoint"))
+        .min_items(Some(25))
+        .max_items(Some(25))
+        .unique_items(true)
+        .description(Some(
+            "The 25 canonical joint names, each once: the order of every frame's rotations.",
+        ))
+        .build()
+}
+
+/// A vertex position `[x, y, z]` in metres.
+#[derive(ToSchema)]
+#[schema(min_items = 3, max_items = 3)]
+#[allow(dead_code)]
+pub struct Point3(Vec<WorldCoordinate>);
+
+/// A triangle: three indices into `positions`.
+#[derive(ToSchema)]
+#[schema(min_items = 3, max_items = 3)]
+#[allow(dead_code)]
+pub struct Triangle(Vec<u32>);
+
+/// A position coordinate in metres, within the default world bound.
+#[derive(ToSchema)]
+#[schema(minimum = -1000.0, maximum = 1000.0)]
+#[allow(dead_code)]
+pub struct WorldCoordinate(f32);
+
+/// A quaternion `[x, y, z, w]`, not zero.
+#[derive(ToSchema)]
+#[schema(min_items = 4, max_items = 4)]
+#[allow(dead_code)]
+pub struct QuatJson(Vec<QuatComponent>);
+
+/// A quaternion component.
+#[derive(ToSchema)]
+#[schema(minimum = -2.0, maximum = 2.0)]
+#[allow(dead_code)]
+pub struct QuatComponent(f32);
+
+/// A canonical joint name (`skeleton::Joint`).
+#[derive(ToSchema)]
+#[allow(dead_code)]
+pub enum CanonicalJoint {
+    Hips,
+    Spine,
+    Spine1,
+    Spine2,
+    Neck,
+    Head,
+    HeadEnd,
+    LeftShoulder,
+    LeftArm,
+    LeftForeArm,
+    LeftHand,
+    LeftHandEnd,
+    RightShoulder,
+    RightArm,
+    RightForeArm,
+    RightHand,
+    RightHandEnd,
+    LeftUpLeg,
+    LeftLeg,
+    LeftFoot,
+    LeftToeBase,
+    RightUpLeg,
+    RightLeg,
+    RightFoot,
+    RightToeBase,
 }
 
 /// Whether the client asked for BVH back.
@@ -558,6 +658,8 @@ async fn retarget(
             )
             .with_field("frames"));
         }
+        let source = st.cache.get(&p.source, "source").await?;
+        let target = st.cache.get(&p.target, "target").await?;
         // Hips beyond the world bound: a JSON clip names the frame, a BVH the body.
         st.cfg.motion_limits.poses(&clip.poses).map_err(|e| {
             let field = match clip.from {
@@ -566,8 +668,6 @@ async fn retarget(
             };
             ApiError::invalid(field, e.to_string())
         })?;
-        let source = st.cache.get(&p.source, "source").await?;
-        let target = st.cache.get(&p.target, "target").await?;
         // The query as the gRPC options, so both go through one mapping.
         let options = super::proto::RetargetOptions {
             label_rules: p.label_rules.clone().unwrap_or_default(),
@@ -762,6 +862,12 @@ async fn openapi_yaml() -> Response {
         MeshJson,
         MotionJson,
         MotionJsonFrame,
+        WorldCoordinate,
+        Point3,
+        Triangle,
+        QuatJson,
+        QuatComponent,
+        CanonicalJoint,
         Problem,
         Info,
         Limits
@@ -816,6 +922,13 @@ mod tests {
             .err()
             .unwrap();
         assert_eq!(e.field.as_deref(), Some("coordinate_system"));
+    }
+
+    #[test]
+    fn documented_joint_names_are_the_canonical_ones() {
+        let doc = serde_json::to_value(ApiDoc::openapi()).unwrap();
+        let names = &doc["components"]["schemas"]["CanonicalJoint"]["enum"];
+        assert_eq!(names, &serde_json::json!(crate::skeleton::Joint::NAMES));
     }
 
     /// `openapi.yaml` at the repository root is generated from the handlers; regenerate with

@@ -95,6 +95,21 @@ pub fn meshes_to_server(meshes: &mut [Mesh], coords: CoordinateSystem) {
     }
 }
 
+/// Largest metres-per-file-unit: a file in kilometres is the most any furniture needs.
+pub const MAX_UNIT_SCALE: f32 = 1000.0;
+
+/// A file's unit scale, finite and in (0, [`MAX_UNIT_SCALE`]].
+pub fn unit_scale(scale: f32, field: &str) -> Result<f32, ApiError> {
+    if scale.is_finite() && scale > 0.0 && scale <= MAX_UNIT_SCALE {
+        Ok(scale)
+    } else {
+        Err(ApiError::invalid(
+            field,
+            format!("must be positive and at most {MAX_UNIT_SCALE} metres per unit, got {scale}"),
+        ))
+    }
+}
+
 /// A proto scene upload as a cache upload.
 pub fn upload(u: &proto::SceneUpload, field: &str) -> Result<Upload, ApiError> {
     let cs_field = format!("{field}.coordinate_system");
@@ -139,12 +154,7 @@ pub fn upload(u: &proto::SceneUpload, field: &str) -> Result<Upload, ApiError> {
             } else {
                 f.unit_scale
             };
-            if !(scale.is_finite() && scale > 0.0) {
-                return Err(ApiError::invalid(
-                    format!("{field}.file.unit_scale"),
-                    format!("must be finite and positive, got {}", f.unit_scale),
-                ));
-            }
+            let scale = unit_scale(scale, &format!("{field}.file.unit_scale"))?;
             let label = label_from_proto(f.default_label, &format!("{field}.file.default_label"))?;
             if f.data.is_empty() {
                 return Err(ApiError::invalid(format!("{field}.file.data"), "empty"));
