@@ -2,10 +2,10 @@
 //! (estimated) bytes and evicted least-recently-used. The only state shared between sessions.
 //!
 //! Two maps: `by_id` (SceneId → scene, weighted by bytes) and `by_upload` (digest of the
-//! uploaded bytes, their resolved format and the import options → SceneId). Building goes through `by_upload`'s
-//! `try_get_with`, so concurrent uploads of the same bytes wait for one build; different
-//! uploads of the same furniture (another mesh order, OBJ vs GLB) build separately but end as
-//! one `by_id` entry.
+//! uploaded bytes, their resolved format and the import options → SceneId). Building goes
+//! through `by_upload`'s `try_get_with`, so concurrent uploads of the same bytes wait for one
+//! build; different uploads of the same furniture (another mesh order, OBJ vs GLB) build
+//! separately but end as one `by_id` entry.
 
 use super::error::{ApiError, ErrorKind};
 use super::metrics::Metrics;

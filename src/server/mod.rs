@@ -10,8 +10,9 @@
 //!
 //! Shutdown ([`serve`]'s `shutdown` future, SIGTERM in the CLI): readiness turns false
 //! (`/readyz` 503) and gRPC health NOT_SERVING, new streams are refused UNAVAILABLE; after
-//! `drain_delay` both listeners stop accepting, live streams go on for `drain_grace`, then each answers the frame it holds and ends with UNAVAILABLE; the
-//! function returns when every connection is closed.
+//! `drain_delay` both listeners stop accepting, live streams go on for `drain_grace`, then
+//! each answers the frame it holds and ends with UNAVAILABLE; the function returns when every
+//! connection is closed.
 
 pub mod cache;
 pub mod config;
