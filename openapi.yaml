@@ -86,12 +86,14 @@ paths:
         required: true
         schema:
           type: string
+          pattern: ^[0-9a-f]{64}$
       - name: target
         in: query
         description: Target scene id.
         required: true
         schema:
           type: string
+          pattern: ^[0-9a-f]{64}$
       - name: label_rules
         in: query
         description: Label remapping rules, e.g. `desk=board,chair=null`.
@@ -115,6 +117,8 @@ paths:
         schema:
           type: number
           format: float
+          maximum: 3
+          minimum: 0.5
       - name: method
         in: query
         description: |-
@@ -123,6 +127,7 @@ paths:
         required: false
         schema:
           type: string
+          pattern: ^(faithful|paper)$
       - name: foot_lock
         in: query
         description: Pin planted toes (no foot sliding); default true. `false` for deliberate slides.
@@ -135,12 +140,14 @@ paths:
         required: false
         schema:
           type: string
+          pattern: ^(cm|m|fit)$
       - name: bvh_up
         in: query
         description: 'BVH up axis: `y` (default) or `z`.'
         required: false
         schema:
           type: string
+          pattern: ^[yYzZ]$
       - name: rig
         in: query
         description: |-
@@ -153,9 +160,12 @@ paths:
       requestBody:
         description: 'The source clip: motion JSON (canonical poses) or a BVH file of any supported rig'
         content:
-          application/json: {}
+          application/json:
+            schema:
+              $ref: '#/components/schemas/MotionJson'
           application/x-bvh: {}
           text/plain: {}
+        required: true
       responses:
         '200':
           description: 'The retargeted clip, one frame per input frame: BVH on the body''s own rig (`rig=input`, the default for a BVH body) or on the canonical skeleton; JSON on the canonical skeleton'
@@ -168,13 +178,31 @@ paths:
             application/json: {}
             application/x-bvh: {}
         '400':
-          description: Malformed request (the field names what)
+          description: Malformed request, a bad query parameter or a pose outside the limits (the field names what)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '401':
+          description: Missing or wrong API key (when the server has one)
           content:
             application/problem+json:
               schema:
                 $ref: '#/components/schemas/Problem'
         '404':
           description: 'Unknown scene id: upload it again'
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '413':
+          description: Over the body or clip-length limits
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: A Content-Encoding other than gzip
           content:
             application/problem+json:
               schema:
@@ -187,6 +215,12 @@ paths:
                 $ref: '#/components/schemas/Problem'
         '503':
           description: Overloaded or shutting down (see Retry-After)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '504':
+          description: Past the request deadline
           content:
             application/problem+json:
               schema:
@@ -204,18 +238,22 @@ paths:
         schema:
           type: number
           format: float
+          maximum: 1000
+          exclusiveMinimum: 0
       - name: up_axis
         in: query
         description: 'Up axis of the file: `y` (default) or `z`.'
         required: false
         schema:
           type: string
+          pattern: ^[yYzZ]$
       - name: label
         in: query
-        description: Label for nodes that name none (chair, desk, bed, board, ground).
+        description: 'Label for nodes that name none (chair, desk, bed, board, ground; `null`: not furniture).'
         required: false
         schema:
           type: string
+          pattern: ^(chair|desk|bed|board|ground|null)$
       - name: coordinate_system
         in: query
         description: |-
@@ -225,6 +263,7 @@ paths:
         required: false
         schema:
           type: string
+          pattern: ^(gltf|unity|unreal|GLTF|UNITY|UNREAL)$
       requestBody:
         description: A GLB, a glTF with embedded buffers, an OBJ, or a mesh JSON document
         content:
@@ -249,13 +288,37 @@ paths:
               schema:
                 $ref: '#/components/schemas/PutSceneResponse'
         '400':
-          description: Malformed scene (the field names the part)
+          description: Malformed scene, a bad query parameter or a vertex outside the world bound (the field names the part)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '401':
+          description: Missing or wrong API key (when the server has one)
           content:
             application/problem+json:
               schema:
                 $ref: '#/components/schemas/Problem'
         '413':
-          description: Over the size limits
+          description: Over the size limits (body, decompressed body, triangles)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '415':
+          description: A Content-Encoding other than gzip
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '503':
+          description: Overloaded or shutting down (see Retry-After)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '504':
+          description: Past the request deadline
           content:
             application/problem+json:
               schema:
@@ -272,6 +335,7 @@ paths:
         required: true
         schema:
           type: string
+          pattern: ^[0-9a-f]{64}$
       responses:
         '200':
           description: Cached
@@ -279,14 +343,67 @@ paths:
             application/json:
               schema:
                 $ref: '#/components/schemas/SceneSummary'
+        '400':
+          description: Not a scene id (64 lower-case hex digits)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '401':
+          description: Missing or wrong API key (when the server has one)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
         '404':
           description: 'Not cached here: upload it again'
           content:
             application/problem+json:
               schema:
                 $ref: '#/components/schemas/Problem'
+        '503':
+          description: Overloaded or shutting down (see Retry-After)
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
+        '504':
+          description: Past the request deadline
+          content:
+            application/problem+json:
+              schema:
+                $ref: '#/components/schemas/Problem'
 components:
   schemas:
+    CanonicalJoint:
+      type: string
+      description: A canonical joint name (`skeleton::Joint`).
+      enum:
+      - Hips
+      - Spine
+      - Spine1
+      - Spine2
+      - Neck
+      - Head
+      - HeadEnd
+      - LeftShoulder
+      - LeftArm
+      - LeftForeArm
+      - LeftHand
+      - LeftHandEnd
+      - RightShoulder
+      - RightArm
+      - RightForeArm
+      - RightHand
+      - RightHandEnd
+      - LeftUpLeg
+      - LeftLeg
+      - LeftFoot
+      - LeftToeBase
+      - RightUpLeg
+      - RightLeg
+      - RightFoot
+      - RightToeBase
     Info:
       type: object
       description: Model and server information.
@@ -339,7 +456,17 @@ components:
       - request_timeout_ms
       - frame_timeout_ms
       - idle_timeout_ms
+      - world_bound_m
+      - quaternion_norm_tolerance
+      - max_skeleton_joints
+      - min_bone_length_m
+      - max_queue_delay_ms
+      - batch_queue
       properties:
+        batch_queue:
+          type: integer
+          description: Inference rows that may queue across sessions before frames are refused.
+          minimum: 0
         frame_timeout_ms:
           type: integer
           format: int64
@@ -357,6 +484,11 @@ components:
         max_message_bytes:
           type: integer
           minimum: 0
+        max_queue_delay_ms:
+          type: integer
+          format: int64
+          description: Longest a frame waits for a compute thread before it is refused (overload).
+          minimum: 0
         max_requests:
           type: integer
           minimum: 0
@@ -370,6 +502,18 @@ components:
         max_sessions:
           type: integer
           minimum: 0
+        max_skeleton_joints:
+          type: integer
+          description: Most joints in a gRPC `Skeleton`.
+          minimum: 0
+        min_bone_length_m:
+          type: number
+          format: float
+          description: Shortest canonical bone (metres) in a client skeleton's bind pose.
+        quaternion_norm_tolerance:
+          type: number
+          format: float
+          description: A rotation quaternion's norm may differ from 1 by at most this (then normalised).
         request_timeout_ms:
           type: integer
           format: int64
@@ -378,6 +522,12 @@ components:
           type: integer
           format: int64
           minimum: 0
+        world_bound_m:
+          type: number
+          format: float
+          description: |-
+            Every client position (joints, hips, scene vertices) lies within ± this many metres
+            of the origin on each axis (`--world-bound`).
     MeshDocument:
       type: object
       description: |-
@@ -390,6 +540,8 @@ components:
           type: array
           items:
             $ref: '#/components/schemas/MeshJson'
+          description: 'At least one mesh: a scene with no furniture is refused.'
+          minItems: 1
       additionalProperties: false
     MeshJson:
       type: object
@@ -401,24 +553,87 @@ components:
         label:
           type: string
           description: chair, desk, bed, board or ground.
+          pattern: ^(chair|desk|bed|board|ground)$
         name:
           type: string
         positions:
           type: array
           items:
-            type: array
-            items:
-              type: number
-              format: float
+            $ref: '#/components/schemas/Point3'
+          description: Vertex positions (metres), within the world bound (`/v1/info` limits).
+          minItems: 1
         triangles:
           type: array
           items:
-            type: array
-            items:
-              type: integer
-              format: int32
-              minimum: 0
+            $ref: '#/components/schemas/Triangle'
+          description: Vertex indices per triangle, each below the number of positions.
+          minItems: 1
       additionalProperties: false
+    MotionJson:
+      type: object
+      description: |-
+        The motion JSON clip (`motion::json`), for the API description only: the reader checks
+        it field by field.
+      required:
+      - fps
+      - joints
+      - frames
+      properties:
+        fps:
+          type: number
+          format: float
+          description: Frames per second, 10 to 240.
+          maximum: 240
+          minimum: 10
+        frames:
+          type: array
+          items:
+            $ref: '#/components/schemas/MotionJsonFrame'
+          minItems: 1
+        height:
+          type:
+          - number
+          - 'null'
+          format: float
+          description: Character height in metres (default 1.8).
+          maximum: 3
+          minimum: 0.5
+        joints:
+          type: array
+          items:
+            $ref: '#/components/schemas/CanonicalJoint'
+          description: 'The 25 canonical joint names, each once: the order of every frame''s rotations.'
+          maxItems: 25
+          minItems: 25
+          uniqueItems: true
+    MotionJsonFrame:
+      type: object
+      description: One frame of a motion JSON clip.
+      required:
+      - hips
+      - rotations
+      properties:
+        hips:
+          type: array
+          items:
+            $ref: '#/components/schemas/WorldCoordinate'
+          description: Pelvis world position (metres), within the world bound (`/v1/info` limits).
+          maxItems: 3
+          minItems: 3
+        rotations:
+          type: array
+          items:
+            $ref: '#/components/schemas/QuatJson'
+          description: One quaternion `[x, y, z, w]` per joint of `joints`; non-unit ones are normalised.
+          maxItems: 25
+          minItems: 25
+    Point3:
+      type: array
+      items:
+        $ref: '#/components/schemas/WorldCoordinate'
+      description: A vertex position `[x, y, z]` in metres.
+      maxItems: 3
+      minItems: 3
     Problem:
       type: object
       description: RFC 9457 problem details, with the extension member `field`.
@@ -467,6 +682,19 @@ components:
           description: 'Content id: use it as `source` / `target`.'
         scene:
           $ref: '#/components/schemas/SceneSummary'
+    QuatComponent:
+      type: number
+      format: float
+      description: A quaternion component.
+      maximum: 2
+      minimum: -2
+    QuatJson:
+      type: array
+      items:
+        $ref: '#/components/schemas/QuatComponent'
+      description: A quaternion `[x, y, z, w]`, not zero.
+      maxItems: 4
+      minItems: 4
     SceneSummary:
       type: object
       description: What a scene is, for clients (`GET /v1/scenes/{id}`, `PutSceneResponse.info`).
@@ -519,3 +747,18 @@ components:
         triangles:
           type: integer
           minimum: 0
+    Triangle:
+      type: array
+      items:
+        type: integer
+        format: int32
+        minimum: 0
+      description: 'A triangle: three indices into `positions`.'
+      maxItems: 3
+      minItems: 3
+    WorldCoordinate:
+      type: number
+      format: float
+      description: A position coordinate in metres, within the default world bound.
+      maximum: 1000
+      minimum: -1000

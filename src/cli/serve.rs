@@ -3,6 +3,7 @@
 
 use crate::infer::batcher::BatchConfig;
 use crate::infer::{Backend, Generator, Models};
+use crate::motion::limits::MotionLimits;
 use crate::scene::SceneLimits;
 use crate::server::config::{LogFormat, ServerConfig, TlsFiles};
 use anyhow::{Context, bail};
@@ -150,6 +151,10 @@ pub struct Args {
     /// Threads for per-frame sensing and solving (default: the CPU count).
     #[arg(long, env = "IR_COMPUTE_THREADS")]
     pub compute_threads: Option<usize>,
+    /// Longest a frame may wait for a compute thread; beyond it the frame is refused
+    /// (RESOURCE_EXHAUSTED, Retry-After) instead of answered late.
+    #[arg(long, env = "IR_MAX_QUEUE_DELAY", default_value = "500ms", value_parser = parse_duration)]
+    pub max_queue_delay: Duration,
     /// Send GOAWAY to gRPC connections of this age, so new calls rebalance across replicas;
     /// streams already open on the connection go on (see --max-connection-age-grace).
     #[arg(long, env = "IR_MAX_CONNECTION_AGE", default_value = "10m", value_parser = parse_duration)]
@@ -177,6 +182,14 @@ pub struct Args {
     /// Resume tokens older than this are refused.
     #[arg(long, env = "IR_RESUME_MAX_AGE", default_value = "1h", value_parser = parse_duration)]
     pub resume_max_age: Duration,
+    /// After SIGTERM, how long /readyz answers 503 before the listeners close (so probes see
+    /// the drain rather than a refused connection).
+    #[arg(long, env = "IR_DRAIN_DELAY", default_value = "2s", value_parser = parse_duration)]
+    pub drain_delay: Duration,
+    /// Client positions (joints, hips, scene vertices) must lie within ±this many metres of
+    /// the origin on every axis; beyond it they are refused as INVALID_ARGUMENT.
+    #[arg(long, env = "IR_WORLD_BOUND", default_value_t = crate::motion::limits::DEFAULT_WORLD_BOUND)]
+    pub world_bound: f32,
 }
 
 /// `parse_duration`, with `us` (microseconds) too.
@@ -225,15 +238,19 @@ impl Args {
                 queue_capacity: self.batch_queue,
             },
             compute_threads: self.compute_threads.unwrap_or(d.compute_threads),
+            max_queue_delay: self.max_queue_delay,
             max_connection_age: self.max_connection_age,
             max_connection_age_grace: self.max_connection_age_grace,
             keepalive_interval: self.keepalive,
             keepalive_timeout: d.keepalive_timeout,
             drain_grace: self.drain_grace,
+            drain_delay: self.drain_delay,
             retry_after: d.retry_after,
             resume_every: self.resume_every,
             resume_secret: self.resume_secret.clone().filter(|s| !s.is_empty()),
             resume_max_age: self.resume_max_age,
+            motion_limits: MotionLimits::new(self.world_bound)
+                .map_err(|e| anyhow::anyhow!("--world-bound: {e}"))?,
         })
     }
 }

@@ -6,14 +6,26 @@
 //!   mapped onto the canonical skeleton with a rest-pose correction, and
 //!   [`clip::CanonicalClip`] (canonical local poses).
 //! - [`json`]: the JSON clip format of canonical poses.
+//! - [`limits`], [`hierarchy`]: plausibility checks on client motion and skeletons.
 //!
 //! Pure and synchronous, like `skeleton`: no I/O beyond the `Write` the caller hands in.
 
 pub mod bvh;
 pub mod clip;
+pub mod hierarchy;
 pub mod json;
+pub mod limits;
 pub mod rig;
 pub mod rig_pose;
+
+/// Cases for a property test: `PROPTEST_CASES` when set (long runs), else `default` (CI).
+#[cfg(test)]
+pub(crate) fn proptest_cases(default: u32) -> u32 {
+    std::env::var("PROPTEST_CASES")
+        .ok()
+        .and_then(|v| v.parse().ok())
+        .unwrap_or(default)
+}
 
 #[cfg(test)]
 mod mapping_tests;

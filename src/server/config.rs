@@ -1,6 +1,7 @@
-//! Server settings: what `serve`'s flags fill in (DESIGN §6, issue 6 item 6).
+//! Server settings: what `serve`'s flags fill in (DESIGN §6).
 
 use crate::infer::batcher::BatchConfig;
+use crate::motion::limits::MotionLimits;
 use crate::scene::SceneLimits;
 use std::net::SocketAddr;
 use std::path::PathBuf;
@@ -49,6 +50,8 @@ pub struct ServerConfig {
     pub batch: BatchConfig,
     /// Threads for sensing and solving (the per-frame CPU work outside inference).
     pub compute_threads: usize,
+    /// Longest a frame waits for a compute thread before it is refused RESOURCE_EXHAUSTED.
+    pub max_queue_delay: Duration,
     /// GOAWAY after this age: new calls go elsewhere, open streams continue.
     pub max_connection_age: Duration,
     /// Hard close this long after the GOAWAY; long (24 h) so no live stream is cut.
@@ -57,6 +60,10 @@ pub struct ServerConfig {
     pub keepalive_timeout: Duration,
     /// After SIGTERM: how long live streams may continue before they are ended.
     pub drain_grace: Duration,
+    /// After SIGTERM: how long `/readyz` answers 503 (and gRPC health NOT_SERVING) before the
+    /// listeners close, so probes and load balancers see the drain instead of a refused
+    /// connection.
+    pub drain_delay: Duration,
     /// Retry-After sent with load-shedding refusals.
     pub retry_after: Duration,
     /// A resume token every this many stream frames; 0: none.
@@ -65,6 +72,8 @@ pub struct ServerConfig {
     pub resume_secret: Option<String>,
     /// Oldest resume token accepted.
     pub resume_max_age: Duration,
+    /// Plausibility limits on client motion (world bound of positions, quaternion norms).
+    pub motion_limits: MotionLimits,
 }
 
 impl Default for ServerConfig {
@@ -85,15 +94,18 @@ impl Default for ServerConfig {
             scene_limits: SceneLimits::default(),
             batch: BatchConfig::default(),
             compute_threads: std::thread::available_parallelism().map_or(2, |n| n.get()),
+            max_queue_delay: Duration::from_millis(500),
             max_connection_age: Duration::from_secs(600),
             max_connection_age_grace: Duration::from_secs(24 * 3600),
             keepalive_interval: Duration::from_secs(30),
             keepalive_timeout: Duration::from_secs(10),
             drain_grace: Duration::from_secs(20),
+            drain_delay: Duration::from_secs(2),
             retry_after: Duration::from_secs(1),
             resume_every: 30,
             resume_secret: None,
             resume_max_age: Duration::from_secs(3600),
+            motion_limits: MotionLimits::default(),
         }
     }
 }

@@ -7,6 +7,7 @@ use super::AppState;
 use super::cache::{SceneSummary, Upload};
 use super::coords::CoordinateSystem;
 use super::error::{ApiError, ErrorKind, Problem};
+use super::extract::{Body, Params};
 use super::layers;
 use crate::motion::bvh::{self, BvhImport};
 use crate::motion::clip::MotionClip;
@@ -15,7 +16,7 @@ use crate::scene::{Label, Mesh};
 use crate::skeleton::{DEFAULT_HEIGHT, Pose, Skeleton};
 use axum::Json;
 use axum::body::Bytes;
-use axum::extract::{DefaultBodyLimit, Path, Query, Request, State};
+use axum::extract::{DefaultBodyLimit, Path, Request, State};
 use axum::http::{HeaderMap, HeaderValue, StatusCode, header};
 use axum::middleware::{self, Next};
 use axum::response::{IntoResponse, Response};
@@ -72,6 +73,7 @@ pub fn router(state: Arc<AppState>) -> axum::Router {
         .route("/metrics", get(metrics))
         .route("/openapi.yaml", get(openapi_yaml))
         .fallback(not_found)
+        .method_not_allowed_fallback(method_not_allowed)
         .layer(middleware::from_fn_with_state(state.clone(), deadline))
         .layer(DefaultBodyLimit::max(cfg.max_message_bytes))
         .layer(stack)
@@ -95,6 +97,13 @@ async fn not_found() -> ApiError {
     ApiError::new(ErrorKind::NotFound, "no such route: see /openapi.yaml")
 }
 
+async fn method_not_allowed() -> ApiError {
+    ApiError::new(
+        ErrorKind::MethodNotAllowed,
+        "method not allowed on this route: see /openapi.yaml",
+    )
+}
+
 fn count(st: &AppState, e: ApiError) -> ApiError {
     st.metrics.error("http", e.grpc_code());
     e
@@ -104,14 +113,18 @@ fn count(st: &AppState, e: ApiError) -> ApiError {
 #[into_params(parameter_in = Query)]
 pub struct SceneParams {
     /// Metres per file unit (default 1).
+    #[param(exclusive_minimum = 0.0, maximum = 1000.0)]
     unit_scale: Option<f32>,
     /// Up axis of the file: `y` (default) or `z`.
+    #[param(pattern = "^[yYzZ]$")]
     up_axis: Option<String>,
-    /// Label for nodes that name none (chair, desk, bed, board, ground).
+    /// Label for nodes that name none (chair, desk, bed, board, ground; `null`: not furniture).
+    #[param(pattern = "^(chair|desk|bed|board|ground|null)$")]
     label: Option<String>,
     /// Axes and unit of a mesh JSON document: `gltf` (default: metres, Y up, right-handed),
     /// `unity` or `unreal` (as the gRPC CoordinateSystem), converted to glTF on the way in.
     /// Files keep their own convention (use `unit_scale` and `up_axis`).
+    #[param(pattern = "^(gltf|unity|unreal|GLTF|UNITY|UNREAL)$")]
     coordinate_system: Option<String>,
 }
 
@@ -141,6 +154,8 @@ pub struct PutSceneResponse {
 #[derive(Debug, Deserialize, ToSchema)]
 #[serde(deny_unknown_fields)]
 pub struct MeshDocument {
+    /// At least one mesh: a scene with no furniture is refused.
+    #[schema(min_items = 1)]
     pub meshes: Vec<MeshJson>,
 }
 
@@ -150,8 +165,13 @@ pub struct MeshJson {
     #[serde(default)]
     pub name: String,
     /// chair, desk, bed, board or ground.
+    #[schema(pattern = "^(chair|desk|bed|board|ground)$")]
     pub label: String,
+    /// Vertex positions (metres), within the world bound (`/v1/info` limits).
+    #[schema(min_items = 1, value_type = Vec<Point3>)]
     pub positions: Vec<[f32; 3]>,
+    /// Vertex indices per triangle, each below the number of positions.
+    #[schema(min_items = 1, value_type = Vec<Triangle>)]
     pub triangles: Vec<[u32; 3]>,
 }
 
@@ -187,6 +207,8 @@ fn scene_upload(headers: &HeaderMap, p: &SceneParams, body: Bytes) -> Result<Upl
         .map(|s| parse_coordinate_system(s, "coordinate_system"))
         .transpose()?
         .unwrap_or_default();
+    // Every parameter is checked, also those a mesh document does not use.
+    let options = import_options(p)?;
     let ct = content_type(headers);
     let format = match ct.as_str() {
         "model/gltf-binary" => Some(Format::Glb),
@@ -202,7 +224,15 @@ fn scene_upload(headers: &HeaderMap, p: &SceneParams, body: Bytes) -> Result<Upl
                     .map_err(|e| ApiError::invalid("body", format!("not a mesh document: {e}")))?;
                 let mut meshes = Vec::with_capacity(doc.meshes.len());
                 for (i, m) in doc.meshes.into_iter().enumerate() {
-                    let label = parse_label(&m.label, &format!("meshes[{i}].label"))?;
+                    let at = format!("meshes[{i}].label");
+                    let label = Some(parse_label(&m.label, &at)?)
+                        .filter(|&l| l != Label::Null)
+                        .ok_or_else(|| {
+                            ApiError::invalid(
+                                &at,
+                                "set a furniture label (chair, desk, bed, board or ground)",
+                            )
+                        })?;
                     let mut mesh = Mesh::new(
                         if m.name.is_empty() {
                             format!("mesh {i}")
@@ -243,13 +273,16 @@ fn scene_upload(headers: &HeaderMap, p: &SceneParams, body: Bytes) -> Result<Upl
             ),
         ));
     }
-    let scale = p.unit_scale.unwrap_or(1.0);
-    if !(scale.is_finite() && scale > 0.0) {
-        return Err(ApiError::invalid(
-            "unit_scale",
-            format!("must be finite and positive, got {scale}"),
-        ));
-    }
+    Ok(Upload::File {
+        bytes: body,
+        format,
+        options,
+    })
+}
+
+/// The file import options of the query: `unit_scale`, `up_axis`, `label`.
+fn import_options(p: &SceneParams) -> Result<ImportOptions, ApiError> {
+    let scale = super::wire::unit_scale(p.unit_scale.unwrap_or(1.0), "unit_scale")?;
     let up_axis = match p.up_axis.as_deref() {
         None => UpAxis::Y,
         Some(s) => s
@@ -261,15 +294,11 @@ fn scene_upload(headers: &HeaderMap, p: &SceneParams, body: Bytes) -> Result<Upl
         .as_deref()
         .map(|s| parse_label(s, "label"))
         .transpose()?;
-    Ok(Upload::File {
-        bytes: body,
-        format,
-        options: ImportOptions {
-            scale,
-            up_axis,
-            label,
-            ..ImportOptions::default()
-        },
+    Ok(ImportOptions {
+        scale,
+        up_axis,
+        label,
+        ..ImportOptions::default()
     })
 }
 
@@ -290,15 +319,19 @@ fn scene_upload(headers: &HeaderMap, p: &SceneParams, body: Bytes) -> Result<Upl
     responses(
         (status = 201, description = "Built and cached", body = PutSceneResponse),
         (status = 200, description = "Already cached", body = PutSceneResponse),
-        (status = 400, description = "Malformed scene (the field names the part)", body = Problem, content_type = "application/problem+json"),
-        (status = 413, description = "Over the size limits", body = Problem, content_type = "application/problem+json"),
+        (status = 400, description = "Malformed scene, a bad query parameter or a vertex outside the world bound (the field names the part)", body = Problem, content_type = "application/problem+json"),
+        (status = 413, description = "Over the size limits (body, decompressed body, triangles)", body = Problem, content_type = "application/problem+json"),
+        (status = 415, description = "A Content-Encoding other than gzip", body = Problem, content_type = "application/problem+json"),
+        (status = 401, description = "Missing or wrong API key (when the server has one)", body = Problem, content_type = "application/problem+json"),
+        (status = 503, description = "Overloaded or shutting down (see Retry-After)", body = Problem, content_type = "application/problem+json"),
+        (status = 504, description = "Past the request deadline", body = Problem, content_type = "application/problem+json"),
     )
 )]
 async fn put_scene(
     State(st): St,
-    Query(p): Query<SceneParams>,
+    Params(p): Params<SceneParams>,
     headers: HeaderMap,
-    body: Bytes,
+    Body(body): Body,
 ) -> Result<Response, ApiError> {
     let result = async {
         let upload = scene_upload(&headers, &p, body)?;
@@ -323,10 +356,14 @@ async fn put_scene(
 #[utoipa::path(
     get,
     path = "/v1/scenes/{id}",
-    params(("id" = String, Path, description = "Scene content id (64 hex digits)")),
+    params(("id" = String, Path, description = "Scene content id (64 hex digits)", pattern = "^[0-9a-f]{64}$")),
     responses(
         (status = 200, description = "Cached", body = SceneSummary),
+        (status = 400, description = "Not a scene id (64 lower-case hex digits)", body = Problem, content_type = "application/problem+json"),
         (status = 404, description = "Not cached here: upload it again", body = Problem, content_type = "application/problem+json"),
+        (status = 401, description = "Missing or wrong API key (when the server has one)", body = Problem, content_type = "application/problem+json"),
+        (status = 503, description = "Overloaded or shutting down (see Retry-After)", body = Problem, content_type = "application/problem+json"),
+        (status = 504, description = "Past the request deadline", body = Problem, content_type = "application/problem+json"),
     )
 )]
 async fn get_scene(State(st): St, Path(id): Path<String>) -> Result<Json<SceneSummary>, ApiError> {
@@ -338,8 +375,10 @@ async fn get_scene(State(st): St, Path(id): Path<String>) -> Result<Json<SceneSu
 #[into_params(parameter_in = Query)]
 pub struct RetargetParams {
     /// Source scene id (from `POST /v1/scenes`).
+    #[param(pattern = "^[0-9a-f]{64}$")]
     source: String,
     /// Target scene id.
+    #[param(pattern = "^[0-9a-f]{64}$")]
     target: String,
     /// Label remapping rules, e.g. `desk=board,chair=null`.
     label_rules: Option<String>,
@@ -347,15 +386,19 @@ pub struct RetargetParams {
     seed: Option<u64>,
     /// Character height in metres, 0.5 to 3 (default: the JSON clip's, or measured from the BVH
     /// bind pose, joints and End Sites, when that lies in 0.5 to 3 m, else 1.8).
+    #[param(minimum = 0.5, maximum = 3.0)]
     height: Option<f32>,
     /// `faithful` (default): keep the performer's pose wherever the target allows it; `paper`:
     /// the generated key pose leads (the paper's pipeline).
+    #[param(pattern = "^(faithful|paper)$")]
     method: Option<String>,
     /// Pin planted toes (no foot sliding); default true. `false` for deliberate slides.
     foot_lock: Option<bool>,
     /// BVH length unit: `cm` (default), `m`, or `fit` (scale to `height`).
+    #[param(pattern = "^(cm|m|fit)$")]
     bvh_unit: Option<String>,
     /// BVH up axis: `y` (default) or `z`.
+    #[param(pattern = "^[yYzZ]$")]
     bvh_up: Option<String>,
     /// The rig of a BVH answer: `input` (default for a BVH body: the body's own joints,
     /// hierarchy, OFFSETs and channels, as the `retarget` CLI writes) or `canonical` (the
@@ -371,6 +414,7 @@ struct ClipIn {
     height: Option<f32>,
     /// A BVH body's rig, to answer on.
     rig: Option<InputRig>,
+    from: ClipFormat,
 }
 
 /// What writing the answer back onto a BVH body's rig needs (`motion::rig`).
@@ -379,6 +423,12 @@ struct InputRig {
     import: BvhImport,
     map: crate::skeleton::JointMap,
     correction: [glam::Quat; crate::skeleton::JOINT_COUNT],
+}
+
+#[derive(Clone, Copy)]
+enum ClipFormat {
+    Json,
+    Bvh,
 }
 
 fn bvh_clip(text: &str, p: &RetargetParams) -> Result<ClipIn, ApiError> {
@@ -427,6 +477,7 @@ fn bvh_clip(text: &str, p: &RetargetParams) -> Result<ClipIn, ApiError> {
             map,
             correction,
         }),
+        from: ClipFormat::Bvh,
     })
 }
 
@@ -449,7 +500,112 @@ fn json_clip(text: &str) -> Result<ClipIn, ApiError> {
         fps: c.fps,
         height: Some(c.skeleton.height),
         rig: None,
+        from: ClipFormat::Json,
     })
+}
+
+/// The motion JSON clip (`motion::json`), for the API description only: the reader checks
+/// it field by field.
+#[derive(ToSchema)]
+#[allow(dead_code)]
+pub struct MotionJson {
+    /// Frames per second, 10 to 240.
+    #[schema(minimum = 10, maximum = 240)]
+    fps: f32,
+    /// Character height in metres (default 1.8).
+    #[schema(minimum = 0.5, maximum = 3.0)]
+    height: Option<f32>,
+    /// The 25 canonical joint names, each once: the order of every frame's rotations.
+    #[schema(schema_with = joint_list)]
+    joints: Vec<CanonicalJoint>,
+    #[schema(min_items = 1)]
+    frames: Vec<MotionJsonFrame>,
+}
+
+/// One frame of a motion JSON clip.
+#[derive(ToSchema)]
+#[allow(dead_code)]
+pub struct MotionJsonFrame {
+    /// Pelvis world position (metres), within the world bound (`/v1/info` limits).
+    #[schema(min_items = 3, max_items = 3)]
+    hips: Vec<WorldCoordinate>,
+    /// One quaternion `[x, y, z, w]` per joint of `joints`; non-unit ones are normalised.
+    #[schema(min_items = 25, max_items = 25)]
+    rotations: Vec<QuatJson>,
+}
+
+/// The 25 canonical joint names, each once (utoipa's attributes cannot say `uniqueItems`).
+fn joint_list() -> utoipa::openapi::schema::Array {
+    utoipa::openapi::schema::ArrayBuilder::new()
+        .items(utoipa::openapi::Ref::from_schema_name("CanonicalJoint"))
+        .min_items(Some(25))
+        .max_items(Some(25))
+        .unique_items(true)
+        .description(Some(
+            "The 25 canonical joint names, each once: the order of every frame's rotations.",
+        ))
+        .build()
+}
+
+/// A vertex position `[x, y, z]` in metres.
+#[derive(ToSchema)]
+#[schema(min_items = 3, max_items = 3)]
+#[allow(dead_code)]
+pub struct Point3(Vec<WorldCoordinate>);
+
+/// A triangle: three indices into `positions`.
+#[derive(ToSchema)]
+#[schema(min_items = 3, max_items = 3)]
+#[allow(dead_code)]
+pub struct Triangle(Vec<u32>);
+
+/// A position coordinate in metres, within the default world bound.
+#[derive(ToSchema)]
+#[schema(minimum = -1000.0, maximum = 1000.0)]
+#[allow(dead_code)]
+pub struct WorldCoordinate(f32);
+
+/// A quaternion `[x, y, z, w]`, not zero.
+#[derive(ToSchema)]
+#[schema(min_items = 4, max_items = 4)]
+#[allow(dead_code)]
+pub struct QuatJson(Vec<QuatComponent>);
+
+/// A quaternion component.
+#[derive(ToSchema)]
+#[schema(minimum = -2.0, maximum = 2.0)]
+#[allow(dead_code)]
+pub struct QuatComponent(f32);
+
+/// A canonical joint name (`skeleton::Joint`).
+#[derive(ToSchema)]
+#[allow(dead_code)]
+pub enum CanonicalJoint {
+    Hips,
+    Spine,
+    Spine1,
+    Spine2,
+    Neck,
+    Head,
+    HeadEnd,
+    LeftShoulder,
+    LeftArm,
+    LeftForeArm,
+    LeftHand,
+    LeftHandEnd,
+    RightShoulder,
+    RightArm,
+    RightForeArm,
+    RightHand,
+    RightHandEnd,
+    LeftUpLeg,
+    LeftLeg,
+    LeftFoot,
+    LeftToeBase,
+    RightUpLeg,
+    RightLeg,
+    RightFoot,
+    RightToeBase,
 }
 
 /// Whether the client asked for BVH back.
@@ -475,23 +631,27 @@ const BVH_TYPE: &str = "application/x-bvh";
     params(RetargetParams),
     request_body(
         description = "The source clip: motion JSON (canonical poses) or a BVH file of any supported rig",
-        content(("application/json"), ("application/x-bvh"), ("text/plain"))
+        content((MotionJson = "application/json"), ("application/x-bvh"), ("text/plain"))
     ),
     responses(
         (status = 200, description = "The retargeted clip, one frame per input frame: BVH on the body's own rig (`rig=input`, the default for a BVH body) or on the canonical skeleton; JSON on the canonical skeleton",
             content(("application/json"), ("application/x-bvh")),
             headers(("Warning" = String, description = "What to check in the result, as `199 interfacerays \"text\"` (e.g. seated frames with no seat under them in the source scene); the text of the CLI's warning and of RetargetClipResponse.warnings"))),
-        (status = 400, description = "Malformed request (the field names what)", body = Problem, content_type = "application/problem+json"),
+        (status = 400, description = "Malformed request, a bad query parameter or a pose outside the limits (the field names what)", body = Problem, content_type = "application/problem+json"),
         (status = 404, description = "Unknown scene id: upload it again", body = Problem, content_type = "application/problem+json"),
+        (status = 413, description = "Over the body or clip-length limits", body = Problem, content_type = "application/problem+json"),
+        (status = 415, description = "A Content-Encoding other than gzip", body = Problem, content_type = "application/problem+json"),
         (status = 422, description = "The target scene cannot serve the source's contacts", body = Problem, content_type = "application/problem+json"),
+        (status = 401, description = "Missing or wrong API key (when the server has one)", body = Problem, content_type = "application/problem+json"),
         (status = 503, description = "Overloaded or shutting down (see Retry-After)", body = Problem, content_type = "application/problem+json"),
+        (status = 504, description = "Past the request deadline", body = Problem, content_type = "application/problem+json"),
     )
 )]
 async fn retarget(
     State(st): St,
-    Query(p): Query<RetargetParams>,
+    Params(p): Params<RetargetParams>,
     headers: HeaderMap,
-    body: Bytes,
+    Body(body): Body,
 ) -> Result<Response, ApiError> {
     let span = tracing::info_span!("clip", transport = "http");
     let result = async {
@@ -539,6 +699,14 @@ async fn retarget(
         };
         let source = st.cache.get(&p.source, "source").await?;
         let target = st.cache.get(&p.target, "target").await?;
+        // Hips beyond the world bound: a JSON clip names the frame, a BVH the body.
+        st.cfg.motion_limits.poses(&clip.poses).map_err(|e| {
+            let field = match clip.from {
+                ClipFormat::Json => format!("frames[{}].{}", e.frame, e.field),
+                ClipFormat::Bvh => "body".to_string(),
+            };
+            ApiError::invalid(field, e.to_string())
+        })?;
         // The query as the gRPC options, so both go through one mapping.
         let options = super::proto::RetargetOptions {
             label_rules: p.label_rules.clone().unwrap_or_default(),
@@ -626,6 +794,19 @@ pub struct Limits {
     pub request_timeout_ms: u64,
     pub frame_timeout_ms: u64,
     pub idle_timeout_ms: u64,
+    /// Every client position (joints, hips, scene vertices) lies within ± this many metres
+    /// of the origin on each axis (`--world-bound`).
+    pub world_bound_m: f32,
+    /// A rotation quaternion's norm may differ from 1 by at most this (then normalised).
+    pub quaternion_norm_tolerance: f32,
+    /// Most joints in a gRPC `Skeleton`.
+    pub max_skeleton_joints: usize,
+    /// Shortest canonical bone (metres) in a client skeleton's bind pose.
+    pub min_bone_length_m: f32,
+    /// Longest a frame waits for a compute thread before it is refused (overload).
+    pub max_queue_delay_ms: u64,
+    /// Inference rows that may queue across sessions before frames are refused.
+    pub batch_queue: usize,
 }
 
 /// Model and server information.
@@ -668,6 +849,12 @@ async fn info(State(st): St) -> Json<Info> {
             request_timeout_ms: c.request_timeout.as_millis() as u64,
             frame_timeout_ms: c.frame_timeout.as_millis() as u64,
             idle_timeout_ms: c.idle_timeout.as_millis() as u64,
+            world_bound_m: c.motion_limits.world_bound(),
+            quaternion_norm_tolerance: crate::motion::limits::QUAT_NORM_TOLERANCE,
+            max_skeleton_joints: super::wire::MAX_JOINTS,
+            min_bone_length_m: crate::motion::hierarchy::MIN_BONE_LENGTH,
+            max_queue_delay_ms: c.max_queue_delay.as_millis() as u64,
+            batch_queue: c.batch.queue_capacity,
         },
         coordinate_systems: ["GLTF", "UNITY", "UNREAL"].map(String::from).to_vec(),
         sessions_active: st.sessions_active(),
@@ -741,6 +928,14 @@ async fn openapi_yaml() -> Response {
         SceneSummary,
         MeshDocument,
         MeshJson,
+        MotionJson,
+        MotionJsonFrame,
+        WorldCoordinate,
+        Point3,
+        Triangle,
+        QuatJson,
+        QuatComponent,
+        CanonicalJoint,
         Problem,
         Info,
         Limits
@@ -795,6 +990,13 @@ mod tests {
             .err()
             .unwrap();
         assert_eq!(e.field.as_deref(), Some("coordinate_system"));
+    }
+
+    #[test]
+    fn documented_joint_names_are_the_canonical_ones() {
+        let doc = serde_json::to_value(ApiDoc::openapi()).unwrap();
+        let names = &doc["components"]["schemas"]["CanonicalJoint"]["enum"];
+        assert_eq!(names, &serde_json::json!(crate::skeleton::Joint::NAMES));
     }
 
     /// `openapi.yaml` at the repository root is generated from the handlers; regenerate with

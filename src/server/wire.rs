@@ -9,6 +9,8 @@ use super::error::ApiError;
 use super::proto;
 use crate::motion::bvh::{BvhFile, BvhImport};
 use crate::motion::clip::{MotionClip, local_pose};
+use crate::motion::hierarchy::{self, HierarchyError};
+use crate::motion::limits::MotionLimits;
 use crate::motion::rig_pose::{RigPose, RigPoser};
 use crate::retarget::{
     HEIGHT_RANGE, Method, SessionConfig, SessionOptions, StepOutput, WeightOverrides,
@@ -22,8 +24,6 @@ use std::sync::Arc;
 
 /// Most joints in a client skeleton.
 pub const MAX_JOINTS: usize = 512;
-/// Quaternions shorter than this are zero, not normalisable.
-const MIN_QUAT_NORM: f32 = 1e-6;
 
 pub fn coordinate_system(v: i32, field: &str) -> Result<CoordinateSystem, ApiError> {
     match proto::CoordinateSystem::try_from(v) {
@@ -96,6 +96,21 @@ pub fn meshes_to_server(meshes: &mut [Mesh], coords: CoordinateSystem) {
     }
 }
 
+/// Largest metres-per-file-unit: a file in kilometres is the most any furniture needs.
+pub const MAX_UNIT_SCALE: f32 = 1000.0;
+
+/// A file's unit scale, finite and in (0, [`MAX_UNIT_SCALE`]].
+pub fn unit_scale(scale: f32, field: &str) -> Result<f32, ApiError> {
+    if scale.is_finite() && scale > 0.0 && scale <= MAX_UNIT_SCALE {
+        Ok(scale)
+    } else {
+        Err(ApiError::invalid(
+            field,
+            format!("must be positive and at most {MAX_UNIT_SCALE} metres per unit, got {scale}"),
+        ))
+    }
+}
+
 /// A proto scene upload as a cache upload.
 pub fn upload(u: &proto::SceneUpload, field: &str) -> Result<Upload, ApiError> {
     let cs_field = format!("{field}.coordinate_system");
@@ -140,12 +155,7 @@ pub fn upload(u: &proto::SceneUpload, field: &str) -> Result<Upload, ApiError> {
             } else {
                 f.unit_scale
             };
-            if !(scale.is_finite() && scale > 0.0) {
-                return Err(ApiError::invalid(
-                    format!("{field}.file.unit_scale"),
-                    format!("must be finite and positive, got {}", f.unit_scale),
-                ));
-            }
+            let scale = unit_scale(scale, &format!("{field}.file.unit_scale"))?;
             let label = label_from_proto(f.default_label, &format!("{field}.file.default_label"))?;
             if f.data.is_empty() {
                 return Err(ApiError::invalid(format!("{field}.file.data"), "empty"));
@@ -278,6 +288,7 @@ pub fn session_config(
 /// `motion::clip`, then local rotations.
 pub struct FrameDecoder {
     to_server: Conversion,
+    limits: MotionLimits,
     clip: MotionClip,
     map: JointMap,
     correction: [Quat; JOINT_COUNT],
@@ -292,12 +303,13 @@ impl FrameDecoder {
     pub fn new(
         skeleton: Option<&proto::Skeleton>,
         coords: CoordinateSystem,
+        limits: MotionLimits,
         field: &str,
     ) -> Result<FrameDecoder, ApiError> {
         let to_server = coords.to_server();
         let (names, parents, bind) = match skeleton {
             None => canonical_rig(),
-            Some(s) => client_rig(s, to_server, field)?,
+            Some(s) => client_rig(s, to_server, &limits, field)?,
         };
         let clip = MotionClip {
             fps: 30.0,
@@ -316,6 +328,8 @@ impl FrameDecoder {
         let map = clip
             .joint_map(&overrides)
             .map_err(|e| ApiError::invalid(format!("{field}.joint_names"), e.to_string()))?;
+        let positions: Vec<Vec3> = clip.bind.iter().map(|b| b.0).collect();
+        hierarchy::check_bones(&map, &positions).map_err(|e| hierarchy_error(&e, field))?;
         let correction = clip.rest_correction(&map);
         let poser = match skeleton {
             Some(_) => Some(
@@ -326,6 +340,7 @@ impl FrameDecoder {
         };
         Ok(FrameDecoder {
             to_server,
+            limits,
             clip,
             map,
             correction,
@@ -393,8 +408,8 @@ impl FrameDecoder {
         frame.clear();
         for (i, t) in joints.iter().enumerate() {
             let name = &self.clip.joint_names[i];
-            let (p, q) = transform(t, &format!("{field}.joints[{i}]"), name)?;
-            frame.push((self.to_server.point(p), self.to_server.rotation(q)));
+            let at = format!("{field}.joints[{i}]");
+            frame.push(transform(t, self.to_server, &self.limits, &at, name)?);
         }
         self.clip
             .canonical_frame_into(0, &self.map, &self.correction, &mut self.scratch);
@@ -433,35 +448,41 @@ fn encode_rig(poser: &RigPoser, pose: &RigPose, to_client: &Conversion) -> proto
     }
 }
 
-/// A checked transform: finite position, finite non-zero (normalised) rotation.
-fn transform(t: &proto::Transform, field: &str, joint: &str) -> Result<(Vec3, Quat), ApiError> {
+/// A checked transform in the server frame: a position inside the world bound, a rotation
+/// within the norm tolerance (normalised), as [`MotionLimits`] says.
+fn transform(
+    t: &proto::Transform,
+    to_server: Conversion,
+    limits: &MotionLimits,
+    field: &str,
+    joint: &str,
+) -> Result<(Vec3, Quat), ApiError> {
     let p = t.position.as_ref().ok_or_else(|| {
         ApiError::invalid(
             format!("{field}.position"),
             format!("joint '{joint}': missing"),
         )
     })?;
-    let p = Vec3::new(p.x, p.y, p.z);
-    if !p.is_finite() {
-        return Err(ApiError::invalid(
-            format!("{field}.position"),
-            format!("joint '{joint}': position {p} is not finite (NaN or Inf)"),
-        ));
-    }
+    let p = limits
+        .position(to_server.point(Vec3::new(p.x, p.y, p.z)))
+        .map_err(|e| {
+            ApiError::invalid(
+                format!("{field}.position"),
+                format!("joint '{joint}': {e} (metres, glTF frame)"),
+            )
+        })?;
     let q = t.rotation.as_ref().ok_or_else(|| {
         ApiError::invalid(
             format!("{field}.rotation"),
             format!("joint '{joint}': missing"),
         )
     })?;
-    let q = Quat::from_xyzw(q.x, q.y, q.z, q.w);
-    if !q.is_finite() || q.length() < MIN_QUAT_NORM {
-        return Err(ApiError::invalid(
-            format!("{field}.rotation"),
-            format!("joint '{joint}': rotation {q} is not a finite non-zero quaternion"),
-        ));
-    }
-    Ok((p, q.normalize()))
+    let q = limits
+        .rotation(Quat::from_xyzw(q.x, q.y, q.z, q.w))
+        .map_err(|e| {
+            ApiError::invalid(format!("{field}.rotation"), format!("joint '{joint}': {e}"))
+        })?;
+    Ok((p, to_server.rotation(q)))
 }
 
 type Rig = (Vec<String>, Vec<Option<usize>>, Vec<(Vec3, Quat)>);
@@ -511,7 +532,23 @@ fn bvh_rig(s: &proto::Skeleton, to_server: Conversion, field: &str) -> Result<Ri
     Ok((clip.joint_names, clip.parents, bind))
 }
 
-fn client_rig(s: &proto::Skeleton, to_server: Conversion, field: &str) -> Result<Rig, ApiError> {
+/// A hierarchy error naming the joint's entry: `parents[i]`, or the bind position of a bone
+/// too short.
+fn hierarchy_error(e: &HierarchyError, field: &str) -> ApiError {
+    let path = match (e, e.joint()) {
+        (HierarchyError::BoneLength { .. }, Some(i)) => format!("{field}.bind[{i}].position"),
+        (_, Some(i)) => format!("{field}.parents[{i}]"),
+        (_, None) => format!("{field}.parents"),
+    };
+    ApiError::invalid(path, e.to_string())
+}
+
+fn client_rig(
+    s: &proto::Skeleton,
+    to_server: Conversion,
+    limits: &MotionLimits,
+    field: &str,
+) -> Result<Rig, ApiError> {
     if !s.bvh_header.is_empty() {
         return bvh_rig(s, to_server, field);
     }
@@ -540,23 +577,12 @@ fn client_rig(s: &proto::Skeleton, to_server: Conversion, field: &str) -> Result
             ),
         ));
     }
-    let mut parents = Vec::with_capacity(n);
-    for (i, &p) in s.parents.iter().enumerate() {
-        parents.push(match p {
-            -1 => None,
-            p if p >= 0 && (p as usize) < n && p as usize != i => Some(p as usize),
-            _ => {
-                return Err(ApiError::invalid(
-                    format!("{field}.parents[{i}]"),
-                    format!("{p} is not -1 or another joint's index"),
-                ));
-            }
-        });
-    }
+    let parents =
+        hierarchy::parents_from_wire(&s.parents).map_err(|e| hierarchy_error(&e, field))?;
     let mut bind = Vec::with_capacity(n);
     for (i, t) in s.bind.iter().enumerate() {
-        let (p, q) = transform(t, &format!("{field}.bind[{i}]"), &s.joint_names[i])?;
-        bind.push((to_server.point(p), to_server.rotation(q)));
+        let at = format!("{field}.bind[{i}]");
+        bind.push(transform(t, to_server, limits, &at, &s.joint_names[i])?);
     }
     Ok((s.joint_names.clone(), parents, bind))
 }
@@ -663,6 +689,53 @@ mod tests {
             .collect()
     }
 
+    /// Floats as a client may send them: ordinary, huge, tiny, NaN and infinite.
+    fn wire_float() -> impl proptest::strategy::Strategy<Value = f32> {
+        use proptest::prelude::*;
+        prop_oneof![
+            4 => -2.0f32..2.0,
+            1 => prop::sample::select(vec![
+                f32::NAN, f32::INFINITY, -f32::INFINITY, 1e30, -1e30, 1e5, 0.0, f32::MIN_POSITIVE,
+            ]),
+            1 => any::<f32>(),
+        ]
+    }
+
+    proptest::proptest! {
+        #![proptest_config(proptest::prelude::ProptestConfig::with_cases(
+            crate::motion::proptest_cases(1024),
+        ))]
+        /// A rest frame with random joints overwritten: the decoder answers a pose inside the
+        /// limits or an error naming one joint, never a panic.
+        #[test]
+        fn stream_frames_decode_or_name_a_joint(
+            edits in proptest::collection::vec(
+                (0..JOINT_COUNT, proptest::array::uniform7(wire_float())), 1..4),
+        ) {
+            let mut d = FrameDecoder::new(
+                None, CoordinateSystem::Unreal, MotionLimits::default(), "start.skeleton",
+            ).unwrap();
+            let mut joints = rest_frame(CoordinateSystem::Unreal);
+            for (j, v) in edits {
+                joints[j] = proto::Transform {
+                    position: Some(proto::Vec3 { x: v[0], y: v[1], z: v[2] }),
+                    rotation: Some(proto::Quat { x: v[3], y: v[4], z: v[5], w: v[6] }),
+                };
+            }
+            match d.decode(&joints, "frame") {
+                Ok(pose) => {
+                    proptest::prop_assert!(pose.hips.is_finite());
+                    proptest::prop_assert!(pose.hips.abs().max_element() <= 1000.0);
+                    proptest::prop_assert!(pose.rotations.iter().all(|q| q.is_finite()));
+                }
+                Err(e) => {
+                    let f = e.field.unwrap_or_default();
+                    proptest::prop_assert!(f.starts_with("frame.joints["), "{}", f);
+                }
+            }
+        }
+    }
+
     #[test]
     fn canonical_frames_decode_in_every_coordinate_system() {
         for cs in [
@@ -670,7 +743,8 @@ mod tests {
             CoordinateSystem::Unity,
             CoordinateSystem::Unreal,
         ] {
-            let mut d = FrameDecoder::new(None, cs, "start.skeleton").unwrap();
+            let mut d =
+                FrameDecoder::new(None, cs, MotionLimits::default(), "start.skeleton").unwrap();
             let pose = d.decode(&rest_frame(cs), "frame").unwrap();
             let skel = Skeleton::default();
             assert!(
@@ -685,7 +759,13 @@ mod tests {
 
     #[test]
     fn bad_frames_name_the_field() {
-        let mut d = FrameDecoder::new(None, CoordinateSystem::Gltf, "start.skeleton").unwrap();
+        let mut d = FrameDecoder::new(
+            None,
+            CoordinateSystem::Gltf,
+            MotionLimits::default(),
+            "start.skeleton",
+        )
+        .unwrap();
         let mut f = rest_frame(CoordinateSystem::Gltf);
         f[3].position.as_mut().unwrap().y = f32::NAN;
         let e = d.decode(&f, "frame").unwrap_err();
@@ -846,9 +926,14 @@ mod tests {
             joint_map: Default::default(),
             bvh_header: String::new(),
         };
-        let e = FrameDecoder::new(Some(&s), CoordinateSystem::Gltf, "start.skeleton")
-            .err()
-            .unwrap();
+        let e = FrameDecoder::new(
+            Some(&s),
+            CoordinateSystem::Gltf,
+            MotionLimits::default(),
+            "start.skeleton",
+        )
+        .err()
+        .unwrap();
         assert_eq!(e.field.as_deref(), Some("start.skeleton.parents"));
     }
 
@@ -880,21 +965,25 @@ mod tests {
             ..Default::default()
         };
         let cs = CoordinateSystem::Gltf;
-        let a = FrameDecoder::new(Some(&explicit), cs, "s").unwrap();
-        let b = FrameDecoder::new(Some(&header), cs, "s").unwrap();
+        let a = FrameDecoder::new(Some(&explicit), cs, MotionLimits::default(), "s").unwrap();
+        let b = FrameDecoder::new(Some(&header), cs, MotionLimits::default(), "s").unwrap();
         assert_eq!(a.setup(), b.setup());
         // Both at once is refused, naming the header.
         let both = proto::Skeleton {
             bvh_header: text.to_string(),
             ..explicit
         };
-        let e = FrameDecoder::new(Some(&both), cs, "s").err().unwrap();
+        let e = FrameDecoder::new(Some(&both), cs, MotionLimits::default(), "s")
+            .err()
+            .unwrap();
         assert_eq!(e.field.as_deref(), Some("s.bvh_header"));
         let bad = proto::Skeleton {
             bvh_header: "HIERARCHY\nROOT".into(),
             ..Default::default()
         };
-        let e = FrameDecoder::new(Some(&bad), cs, "s").err().unwrap();
+        let e = FrameDecoder::new(Some(&bad), cs, MotionLimits::default(), "s")
+            .err()
+            .unwrap();
         assert_eq!(e.field.as_deref(), Some("s.bvh_header"));
     }
 
@@ -920,7 +1009,12 @@ mod tests {
             bvh_header: String::new(),
         };
         let new = |s: &proto::Skeleton| {
-            FrameDecoder::new(Some(s), CoordinateSystem::Gltf, "start.skeleton")
+            FrameDecoder::new(
+                Some(s),
+                CoordinateSystem::Gltf,
+                MotionLimits::default(),
+                "start.skeleton",
+            )
         };
         let e = new(&skeleton(&[])).err().unwrap();
         assert_eq!(e.field.as_deref(), Some("start.skeleton.joint_names"));
