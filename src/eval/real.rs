@@ -5,13 +5,13 @@
 //! A recording comes without its furniture, so its own scene is rebuilt from the motion: for
 //! each seated run of the manifest (`assets/real/clips.json`), a seat whose top lies where the
 //! synthesizer puts a seat under a sitting pelvis (the pelvis sensor's radius less 1 cm below the
-//! hips, `synth::script`), under the run's median pelvis. Clips at other rates are resampled to
-//! 30 FPS before anything else ([`crate::retarget::rate`]).
+//! hips, `synth::script`), under the run's median pelvis. Clips keep their own frame rate: the
+//! session steps at the models' 30 FPS inside ([`crate::retarget::rate`]), as for any client.
 
 use super::fidelity::{self, Posture};
 use crate::motion::bvh::{self, BvhImport};
 use crate::motion::clip::MotionClip;
-use crate::retarget::{MODEL_FPS, Method, SessionOptions, rate, retarget_clip};
+use crate::retarget::{Method, SessionOptions, retarget_clip};
 use crate::scene::{Label, Mesh, Scene, SceneLimits};
 use crate::sensing::contact::{ContactLabels, TOE_GROUND_HEIGHT};
 use crate::skeleton::{CONTACT_SENSORS, GlobalPose, Joint, Pose, Skeleton};
@@ -24,7 +24,7 @@ use std::sync::Arc;
 /// Seat footprint of the rebuilt own scene (metres): an ordinary chair seat.
 const SEAT_SIZE: f32 = 0.45;
 
-/// One real clip at 30 FPS on the canonical skeleton, with its rebuilt scene.
+/// One real clip at its own frame rate on the canonical skeleton, with its rebuilt scene.
 pub struct RealClip {
     pub name: String,
     pub file_fps: f32,
@@ -88,13 +88,12 @@ fn load_clip(path: &Path, runs: &[(usize, usize)]) -> anyhow::Result<RealClip> {
         .joint_map(&Default::default())
         .map_err(|e| anyhow::anyhow!("{name}: {e}"))?;
     let file_fps = file.fps();
-    let poses = rate::resample(&clip.to_canonical_poses(&map), file_fps, MODEL_FPS);
+    let poses = clip.to_canonical_poses(&map);
     let skeleton = Skeleton::new(body_height(&clip, file.bind_height(false) * import.scale));
     let global: Vec<GlobalPose> = poses.iter().map(|p| skeleton.forward(p)).collect();
-    let to_model = |f: usize| ((f as f32 / file_fps) * MODEL_FPS).round() as usize;
     let mut seated = vec![false; poses.len()];
     for &(a, b) in runs {
-        for s in seated.iter_mut().take(to_model(b) + 1).skip(to_model(a)) {
+        for s in seated.iter_mut().take(b + 1).skip(a) {
             *s = true;
         }
     }
@@ -278,7 +277,7 @@ pub fn measure(
 ) -> anyhow::Result<(RealRow, Vec<GlobalPose>)> {
     let mut cfg = SessionOptions {
         height: Some(c.skeleton.height),
-        fps: Some(MODEL_FPS),
+        fps: Some(c.file_fps),
         method,
         ..Default::default()
     }

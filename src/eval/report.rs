@@ -322,9 +322,9 @@ impl Report {
         let _ = writeln!(s, "## Real motion capture\n");
         let _ = writeln!(
             s,
-            "Clips from registry packages (docs/DATA.md \"Real motion-capture clips\"), resampled to \
-             30 FPS where recorded at another rate, on the canonical skeleton at the clip's own \
-             height. A recording has no furniture, so its own scene is rebuilt from the motion: \
+            "Clips from registry packages (docs/DATA.md \"Real motion-capture clips\") at their own \
+             frame rate (the session steps at the models' 30 FPS inside and answers every frame, \
+             `src/retarget/rate.rs`), on the canonical skeleton at the clip's own height. A recording has no furniture, so its own scene is rebuilt from the motion: \
              a seat under each seated run's pelvis, its top where the synthesizer puts a seat under \
              a sitting pelvis (`src/eval/real.rs`); the other targets are that seat lower, higher, \
              a stool, a bench and a chair with a backrest. **Joint error** — mean 25-joint \
