@@ -9,7 +9,7 @@
 
 mod common;
 
-use common::rig::{fixture, rig_of, scene_id};
+use common::rig::{fixture, put_scene, rig_of, scene_id};
 use common::{Server, models_dir, run_ok};
 use glam::Vec3;
 use interfacerays::motion::bvh::{self, BvhImport};
@@ -167,23 +167,8 @@ async fn parity(frame_time: Option<f64>) {
 
     let server = Server::start(&[]);
     let mut c = server.client().await;
-    let mut put = async |bytes: &[u8]| {
-        c.put_scene(proto::PutSceneRequest {
-            scene: Some(proto::SceneUpload {
-                content: Some(proto::scene_upload::Content::File(proto::SceneFile {
-                    data: bytes.to_vec().into(),
-                    ..Default::default()
-                })),
-                coordinate_system: 0,
-            }),
-        })
-        .await
-        .unwrap()
-        .into_inner()
-        .id
-    };
-    let source = put(&source_glb).await;
-    let target = put(&target_glb).await;
+    let source = put_scene(&mut c, &source_glb).await;
+    let target = put_scene(&mut c, &target_glb).await;
     let rig = rig_of(&file);
     let start = proto::RetargetStart {
         source: scene_id(&source),
@@ -372,20 +357,8 @@ async fn a_sitter_without_a_seat_gets_the_same_warning_on_every_interface() {
 
     let server = Server::start(&[]);
     let mut c = server.client().await;
-    let mut put = async |bytes: &[u8]| {
-        let file = proto::SceneFile {
-            data: bytes.to_vec().into(),
-            ..Default::default()
-        };
-        let scene = proto::SceneUpload {
-            content: Some(proto::scene_upload::Content::File(file)),
-            coordinate_system: 0,
-        };
-        let r = c.put_scene(proto::PutSceneRequest { scene: Some(scene) });
-        r.await.unwrap().into_inner().id
-    };
-    let source = put(FLOOR_OBJ.as_bytes()).await;
-    let target = put(&fx.target_glb).await;
+    let source = put_scene(&mut c, FLOOR_OBJ.as_bytes()).await;
+    let target = put_scene(&mut c, &fx.target_glb).await;
     let r = reqwest::Client::new()
         .post(format!(
             "{}/v1/retarget?source={source}&target={target}",

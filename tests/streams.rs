@@ -5,7 +5,7 @@
 mod common;
 
 use common::Server;
-use common::rig::{Rig, fixture, rig_of, scene_id};
+use common::rig::{Rig, fixture, put_scene, rig_of, scene_id};
 use interfacerays::motion::bvh;
 use interfacerays::server::proto::{self, retargeter_client::RetargeterClient};
 use std::time::{Duration, Instant};
@@ -16,22 +16,6 @@ use tonic::transport::Channel;
 const FRAMES: usize = 60;
 /// A token every this many frames (the server's --resume-every for these tests).
 const EVERY: u64 = 7;
-
-async fn put(c: &mut RetargeterClient<Channel>, glb: &[u8]) -> String {
-    c.put_scene(proto::PutSceneRequest {
-        scene: Some(proto::SceneUpload {
-            content: Some(proto::scene_upload::Content::File(proto::SceneFile {
-                data: glb.to_vec().into(),
-                ..Default::default()
-            })),
-            coordinate_system: 0,
-        }),
-    })
-    .await
-    .unwrap()
-    .into_inner()
-    .id
-}
 
 /// Opens a stream with `start`, sends `frames` (by index), reads every answer.
 async fn stream(
@@ -83,8 +67,8 @@ async fn a_resumed_stream_answers_as_if_it_had_never_been_cut() {
     let every = EVERY.to_string();
     let server = Server::start(&["--resume-every", &every]);
     let mut c = server.client().await;
-    let source = put(&mut c, &fx.source_glb).await;
-    let target = put(&mut c, &fx.target_glb).await;
+    let source = put_scene(&mut c, &fx.source_glb).await;
+    let target = put_scene(&mut c, &fx.target_glb).await;
     let start = proto::RetargetStart {
         source: scene_id(&source),
         target: scene_id(&target),
@@ -170,8 +154,8 @@ async fn a_stream_outlives_the_connection_age() {
     let rig = rig_of(&bvh::parse("clip.bvh", &fx.bvh).unwrap());
     let server = Server::start(&["--max-connection-age", "1s"]);
     let mut c = server.client().await;
-    let source = put(&mut c, &fx.source_glb).await;
-    let target = put(&mut c, &fx.target_glb).await;
+    let source = put_scene(&mut c, &fx.source_glb).await;
+    let target = put_scene(&mut c, &fx.target_glb).await;
     let start = proto::RetargetStart {
         source: scene_id(&source),
         target: scene_id(&target),

@@ -87,16 +87,13 @@ pub struct Args {
     pub quiet: bool,
 }
 
-/// What is needed to write the result back onto the input BVH rig.
-struct SourceRig {
-    file: bvh::BvhFile,
-    import: BvhImport,
-    map: crate::skeleton::JointMap,
-    correction: [glam::Quat; crate::skeleton::JOINT_COUNT],
-}
-
 /// Poses, fps, implied height, BVH rig: what [`read_clip`] returns.
-type ReadClip = (Vec<Pose>, f32, Option<f32>, Option<SourceRig>);
+type ReadClip = (
+    Vec<Pose>,
+    f32,
+    Option<f32>,
+    Option<crate::motion::rig::SourceRig>,
+);
 
 /// The source clip as canonical poses, its fps and the character height it implies (`None`:
 /// the default), plus the rig for BVH input.
@@ -136,7 +133,7 @@ fn read_clip(a: &Args) -> anyhow::Result<ReadClip> {
     let height = crate::server::wire::bvh_height(&file, &import);
     let correction = clip.rest_correction(&map);
     let fps = file.fps();
-    let rig = SourceRig {
+    let rig = crate::motion::rig::SourceRig {
         file,
         import,
         map,
@@ -208,15 +205,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         // BVH in: the same rig out (names, hierarchy, OFFSETs, channels), so DCC tools re-use it.
         Some(r) => {
             let globals: Vec<GlobalPose> = out.iter().map(|o| o.global).collect();
-            crate::motion::rig::onto_source_rig(
-                &r.file,
-                &r.import,
-                &r.map,
-                &r.correction,
-                &globals,
-                fps,
-            )?
-            .write(&mut bvh_bytes)?;
+            r.write(&globals, fps)?.write(&mut bvh_bytes)?;
         }
         None => bvh::write_canonical(&skeleton, fps, &result, &mut bvh_bytes, 100.0)?,
     }

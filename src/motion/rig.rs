@@ -83,6 +83,29 @@ pub enum RigError {
     },
 }
 
+/// A BVH file's rig as it was read: all that writing motion back onto it needs.
+#[derive(Clone, Debug)]
+pub struct SourceRig {
+    pub file: BvhFile,
+    pub import: BvhImport,
+    pub map: JointMap,
+    pub correction: [Quat; JOINT_COUNT],
+}
+
+impl SourceRig {
+    /// `poses` on this rig ([`onto_source_rig`]).
+    pub fn write(&self, poses: &[GlobalPose], fps: f32) -> Result<BvhFile, RigError> {
+        onto_source_rig(
+            &self.file,
+            &self.import,
+            &self.map,
+            &self.correction,
+            poses,
+            fps,
+        )
+    }
+}
+
 /// Write `poses` onto `source`'s rig.
 ///
 /// `source`: the parsed input file; `import`: how it was read (units/axes); `map` +

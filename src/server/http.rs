@@ -413,16 +413,8 @@ struct ClipIn {
     fps: f32,
     height: Option<f32>,
     /// A BVH body's rig, to answer on.
-    rig: Option<InputRig>,
+    rig: Option<crate::motion::rig::SourceRig>,
     from: ClipFormat,
-}
-
-/// What writing the answer back onto a BVH body's rig needs (`motion::rig`).
-struct InputRig {
-    file: bvh::BvhFile,
-    import: BvhImport,
-    map: crate::skeleton::JointMap,
-    correction: [glam::Quat; crate::skeleton::JOINT_COUNT],
 }
 
 #[derive(Clone, Copy)]
@@ -471,7 +463,7 @@ fn bvh_clip(text: &str, p: &RetargetParams) -> Result<ClipIn, ApiError> {
         poses: clip.to_canonical_poses(&map),
         fps: file.fps(),
         height: super::wire::bvh_height(&file, &import),
-        rig: Some(InputRig {
+        rig: Some(crate::motion::rig::SourceRig {
             file,
             import,
             map,
@@ -738,16 +730,9 @@ async fn retarget(
             match clip.rig.as_ref().filter(|_| on_input_rig) {
                 Some(r) => {
                     let globals: Vec<_> = out.iter().map(|o| o.global).collect();
-                    crate::motion::rig::onto_source_rig(
-                        &r.file,
-                        &r.import,
-                        &r.map,
-                        &r.correction,
-                        &globals,
-                        fps,
-                    )
-                    .map_err(|e| ApiError::internal(format!("writing BVH: {e}")))?
-                    .write(&mut buf)
+                    r.write(&globals, fps)
+                        .map_err(|e| ApiError::internal(format!("writing BVH: {e}")))?
+                        .write(&mut buf)
                 }
                 None => bvh::write_canonical(
                     &skeleton,

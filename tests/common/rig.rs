@@ -104,6 +104,23 @@ pub fn scene_id(id: &str) -> Option<proto::SceneRef> {
     })
 }
 
+/// Uploads a scene file (format sniffed) with PutScene; its content id.
+pub async fn put_scene(
+    c: &mut proto::retargeter_client::RetargeterClient<tonic::transport::Channel>,
+    bytes: &[u8],
+) -> String {
+    let file = proto::SceneFile {
+        data: bytes.to_vec().into(),
+        ..Default::default()
+    };
+    let scene = proto::SceneUpload {
+        content: Some(proto::scene_upload::Content::File(file)),
+        coordinate_system: 0,
+    };
+    let r = c.put_scene(proto::PutSceneRequest { scene: Some(scene) });
+    r.await.unwrap().into_inner().id
+}
+
 /// A sitting clip with its scene, and another chair scene to retarget onto.
 pub struct Fixture {
     /// The first `frames` frames of the clip, BVH text.
