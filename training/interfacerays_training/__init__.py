@@ -1,7 +1,8 @@
 """Training, export and tests for the InterFaceRays IIW and key-pose generators.
 
 The Rust server only ships the decoders as ONNX; everything here exists to produce those files
-from datasets written by the Rust `synth` tool (see DESIGN.md §4 "Data contract").
+from datasets written by the Rust `synth` tool (see docs/ARCHITECTURE.md, "The training side and
+the data contract").
 """
 
 LAYOUT_VERSION: int = 1

@@ -8,8 +8,8 @@ Metrics (test split, z = 0, ground-truth history, i.e. one-step teacher forcing)
   (root frame; the first 3 numbers of each 9-D joint frame).
 * contact consistency: over frames × the four masked effectors (hands, feet), the fraction where
   "Ê^IIW has a weight ≥ 0.5 in that effector's column" agrees with c^b (the effector is in
-  contact). IIW for hands and feet is zero by construction when not in contact (DESIGN §2), so a
-  generator that respects its contact condition scores near 1.
+  contact). IIW for hands and feet is zero by construction when not in contact (the IIW masking,
+  paper §3.2), so a generator that respects its contact condition scores near 1.
 """
 
 from __future__ import annotations
