@@ -23,11 +23,14 @@ spec:
         prometheus.io/path: /metrics
     spec:
       automountServiceAccountToken: false
-      # SIGTERM drain: the pod leaves the Service endpoints, preStop waits for the load balancers
-      # to notice (5 s), then the server stops accepting, answers every frame it already received
-      # and exits. 45 s covers the preStop wait plus the server's drain (IR_DRAIN_GRACE, 20 s)
-      # with a margin.
-      terminationGracePeriodSeconds: 45
+      # SIGTERM drain: the pod leaves the Service endpoints and preStop waits for the load
+      # balancers to notice (5 s); then the server gets SIGTERM: /readyz answers 503 for
+      # IR_DRAIN_DELAY (2 s) before the listeners close, live streams go on for IR_DRAIN_GRACE
+      # (20 s), then each answers the frame it holds and ends, and the server waits at most
+      # 10 s + IR_FRAME_TIMEOUT (10 s) for the connections to close. Worst case
+      # 5 + 2 + 20 + 20 = 47 s, so 50 s; the usual drain ends after about 27 s. Change this
+      # with any of those values (the ConfigMap in kustomization.yaml, the preStop below).
+      terminationGracePeriodSeconds: 50
       securityContext:
         runAsNonRoot: true
         runAsUser: 10001

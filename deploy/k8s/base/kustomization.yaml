@@ -31,8 +31,10 @@ configMapGenerator:
       - IR_HTTP_ADDR=0.0.0.0:8080
       - IR_GRPC_ADDR=0.0.0.0:50051
       - IR_LOG=json
-      # SIGTERM drain: live streams get this long; keep terminationGracePeriodSeconds (45 s in
-      # deployment.yaml) above it plus the 5 s preStop wait.
+      # SIGTERM drain: /readyz 503 for the delay, then live streams get the grace; keep
+      # terminationGracePeriodSeconds (50 s in deployment.yaml) above the 5 s preStop wait +
+      # delay + grace + 10 s + IR_FRAME_TIMEOUT (10 s by default): 47 s.
+      - IR_DRAIN_DELAY=2s
       - IR_DRAIN_GRACE=20s
 
 images:
