@@ -1,6 +1,6 @@
 //! Scripts: what a clip shows — approach, posture, a sequence of activities, exit — independent
 //! of the exact furniture. `bind` places a script in a concrete layout by querying its surfaces
-//! and its scene, adapting activities the layout cannot host (issue 3 §4 rules). Binding the
+//! and its scene, adapting activities the layout cannot host (docs/DATA.md "What is generated"). Binding the
 //! same script to two layouts gives a source clip and its ground-truth target with the same
 //! timings (paired execution).
 
@@ -14,6 +14,12 @@ use crate::skeleton::{CONTACT_SENSORS, GlobalPose, Joint, Skeleton};
 use glam::{Vec2, Vec3};
 use serde::{Deserialize, Serialize};
 use std::f32::consts::PI;
+
+mod proportions;
+pub use proportions::{BodyProportions, PROPORTIONS};
+use proportions::{
+    DESK_SEAT_FRONT, DESK_SEAT_MAX, PROPORTIONS as P, SEAT_BACK, SEATED_LEAN, SEATED_PELVIS_PITCH,
+};
 
 /// One thing the character does at the furniture.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -200,440 +206,671 @@ fn path_to(stand: Vec2, a: Approach, kind: LayoutKind) -> GroundPath {
     GroundPath::cubic(start, p1, p2, stand)
 }
 
-/// Place `script` in `layout` (whose scene is `scene`).
+/// Place `script` in `layout` (whose scene is `scene`): a pipeline of named stages over one
+/// `Binder` (the script, the furniture and the body): where to stand, where to sit, the root
+/// timeline, the resting hands and feet, then each activity's goals.
 pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, BindError> {
     validate(script)?;
-    let h = script.height;
-    let s = h / 1.8;
-    let skel = Skeleton::new(h);
-    let seat = layout.surface(SurfaceRole::Seat);
-    let desk = layout.surface(SurfaceRole::DeskTop);
-    let board = layout.surface(SurfaceRole::BoardFace);
-    let posture = if seat.is_some() {
-        Posture::Sit
-    } else {
-        Posture::Stand
+    let b = Binder::new(script, layout, scene);
+    let stand = b.stand_spot()?;
+    let seated_hips = b.seated_hips()?;
+    let tl = Timeline::of(script);
+    let mut plan = Plan {
+        height: b.h,
+        fps: 30.0,
+        root: b.root_segments(&tl, stand, seated_hips),
+        hands: [Vec::new(), Vec::new()],
+        feet: [Vec::new(), Vec::new()],
+        lean: Vec::new(),
+        gaze: Vec::new(),
+        seat_label: b.seat.map(|s| s.label),
     };
+    let reach = b.reach(stand, seated_hips);
+    let lap = seated_hips.map(|hips| b.lap(hips));
+    if let Some(lap) = lap {
+        plan.hands = b.lap_goals(&tl, lap);
+    }
+    if let (Some(hips), Some(seat)) = (seated_hips, b.seat) {
+        plan.feet = b.seated_feet(&tl, hips, seat);
+    }
     let mut adaptations = Vec::new();
+    let activities = b.perform_steps(
+        &mut plan,
+        &mut adaptations,
+        &Spots {
+            tl: &tl,
+            stand,
+            seated_hips,
+            lap,
+            reach: &reach,
+        },
+    )?;
+    Ok(Bound {
+        plan,
+        posture: b.posture,
+        activities,
+        adaptations,
+    })
+}
 
-    // Where the character stands before sitting down or while standing at the furniture: the
-    // nearest spot in front of it where every contact sphere is clear of the furniture for the
-    // headings the turn passes through (a desk in front caps how far forward that can be).
-    let (start_z, toward) = match (seat, desk, board) {
-        (Some(seat), _, _) => (seat.center.z + z_half_extent(seat), 1.0),
-        (None, Some(desk), _) => (desk.center.z - z_half_extent(desk) - 0.25 * s, -1.0),
-        (None, None, Some(board)) => (board.center.z - 0.38 * s, -1.0),
-        _ => (0.0, 1.0),
-    };
-    let x0 = seat.map_or(0.0, |s| s.center.x);
-    let limit = if seat.is_some() {
-        desk.map(|d| d.center.z - z_half_extent(d) - 0.04 * s)
-    } else {
-        None
-    };
-    // Clear to turn on the spot, and clear along the last 1.5 m of both the approach and the
-    // exit path (feet apart in stride).
-    let clear = |p: Vec2| {
-        [script.approach, script.exit].iter().all(|&a| {
-            let path = path_to(p, a, layout.kind);
+/// What every stage of `bind` reads: the script, the furniture and the body.
+struct Binder<'a> {
+    script: &'a Script,
+    layout: &'a Layout,
+    scene: &'a Scene,
+    skel: Skeleton,
+    /// Body height, and the proportions' scale (height / 1.8).
+    h: f32,
+    s: f32,
+    seat: Option<&'a Surface>,
+    desk: Option<&'a Surface>,
+    board: Option<&'a Surface>,
+    posture: Posture,
+}
+
+/// The script's timeline: the instants between its root segments.
+struct Timeline {
+    /// Walking ends, the turn to face the furniture begins.
+    turn: f32,
+    /// Sitting down (or standing still) begins.
+    down: f32,
+    /// Seated (or standing) at the furniture: the activities begin.
+    at: f32,
+    /// The activities end: standing up begins.
+    up: f32,
+    /// On foot again: the turn away begins.
+    leave: f32,
+    /// Walking away begins.
+    walk: f32,
+    end: f32,
+}
+
+impl Timeline {
+    fn of(script: &Script) -> Timeline {
+        let turn = script.walk_in;
+        let down = turn + script.turn;
+        let at = down + script.transition;
+        let up = at + script.activity_time();
+        let leave = up + script.transition;
+        let walk = leave + script.turn;
+        Timeline {
+            turn,
+            down,
+            at,
+            up,
+            leave,
+            walk,
+            end: walk + script.walk_out,
+        }
+    }
+}
+
+/// Where the body is at the furniture, shared by the activity stages.
+struct Spots<'a> {
+    tl: &'a Timeline,
+    stand: Vec2,
+    seated_hips: Option<Vec3>,
+    /// Resting wrists on the thighs (seated).
+    lap: Option<[Vec3; 2]>,
+    reach: &'a Reach<'a>,
+}
+
+/// Hand goals of one activity step: wrist motion and the surface touched, per hand, and where
+/// the eyes go.
+#[derive(Default)]
+struct StepGoals {
+    hands: [Option<(HandMotion, Label)>; 2],
+    gaze: Option<Vec3>,
+}
+
+/// Sideways sign of a hand or foot: +X for the left, −X for the right.
+fn side_sign(side: usize) -> f32 {
+    if side == 0 { 1.0 } else { -1.0 }
+}
+
+/// Wrist goals blend over this long, seconds.
+const HAND_BLEND: f32 = 0.55;
+
+impl<'a> Binder<'a> {
+    fn new(script: &'a Script, layout: &'a Layout, scene: &'a Scene) -> Binder<'a> {
+        let h = script.height;
+        let seat = layout.surface(SurfaceRole::Seat);
+        Binder {
+            script,
+            layout,
+            scene,
+            skel: Skeleton::new(h),
+            h,
+            s: h / 1.8,
+            seat,
+            desk: layout.surface(SurfaceRole::DeskTop),
+            board: layout.surface(SurfaceRole::BoardFace),
+            posture: if seat.is_some() {
+                Posture::Sit
+            } else {
+                Posture::Stand
+            },
+        }
+    }
+
+    /// Where the character stands before sitting down or while standing at the furniture: the
+    /// nearest spot in front of it where every contact sphere is clear of the furniture for the
+    /// headings the turn passes through (a desk in front caps how far forward that can be).
+    fn stand_spot(&self) -> Result<Vec2, BindError> {
+        let s = self.s;
+        let (start_z, toward) = match (self.seat, self.desk, self.board) {
+            (Some(seat), _, _) => (seat.center.z + z_half_extent(seat), 1.0),
+            (None, Some(desk), _) => (
+                desk.center.z - z_half_extent(desk) - P.desk_stand_back * s,
+                -1.0,
+            ),
+            (None, None, Some(board)) => (board.center.z - P.board_stand_back * s, -1.0),
+            _ => (0.0, 1.0),
+        };
+        let x0 = self.seat.map_or(0.0, |s| s.center.x);
+        let limit = if self.seat.is_some() {
+            self.desk
+                .map(|d| d.center.z - z_half_extent(d) - P.desk_knee_room * s)
+        } else {
+            None
+        };
+        (0..40)
+            .map(|k| Vec2::new(x0, start_z + toward * 0.015 * k as f32))
+            .take_while(|p| limit.is_none_or(|l| p.y <= l))
+            .find(|p| self.clear_spot(*p))
+            .ok_or(BindError::NoRoomToStand)
+    }
+
+    /// Clear to turn on the spot, and clear along the last 1.5 m of both the approach and the
+    /// exit path (feet apart in stride).
+    fn clear_spot(&self, p: Vec2) -> bool {
+        let (scene, skel) = (self.scene, &self.skel);
+        [self.script.approach, self.script.exit].iter().all(|&a| {
+            let path = path_to(p, a, self.layout.kind);
             // The heading while on the path's last metre (arriving; leaving is the reverse,
             // whose turn passes the same angles).
             let arrive = heading(path.at(path.length()).1);
             let back = wrap_angle(arrive + PI);
             clear_to_stand(
                 scene,
-                &skel,
+                skel,
                 p,
                 &[arrive, 0.5 * arrive, back, 0.5 * back, 0.0],
                 0.0,
             ) && (0..=10).all(|k| {
                 let (q, tan) = path.at(path.length() - 0.15 * k as f32);
-                clear_to_stand(scene, &skel, q, &[heading(tan)], 0.25 * s)
+                clear_to_stand(scene, skel, q, &[heading(tan)], P.path_stride * self.s)
             })
         })
-    };
-    let stand = (0..40)
-        .map(|k| Vec2::new(x0, start_z + toward * 0.015 * k as f32))
-        .take_while(|p| limit.is_none_or(|l| p.y <= l))
-        .find(|p| clear(*p))
-        .ok_or(BindError::NoRoomToStand)?;
-    let seated_hips = match seat {
-        Some(seat) => {
-            // At a desk people sit toward the front of the seat; elsewhere well back on it.
-            let z = match desk {
-                Some(_) => seat.center.z + (z_half_extent(seat) - 0.1).clamp(0.0, 0.12),
-                None => seat.center.z - 0.02,
-            };
-            let top = surface_point(scene, seat.center.x, z, seat.label)
-                .ok_or(BindError::SeatNotFound(seat.label))?;
-            Some(top + Vec3::Y * (sensor_radius(Joint::Hips, h) - 0.01))
-        }
-        None => None,
-    };
-
-    // Timeline.
-    let t_turn = script.walk_in;
-    let t_down = t_turn + script.turn;
-    let t_at = t_down + script.transition;
-    let t_up = t_at + script.activity_time();
-    let t_leave = t_up + script.transition;
-    let t_walk = t_leave + script.turn;
-    let t_end = t_walk + script.walk_out;
-
-    let path_in = path_to(stand, script.approach, layout.kind);
-    let arrive = heading(path_in.at(path_in.length()).1);
-    let path_out = reverse(&path_to(stand, script.exit, layout.kind));
-    let leave = heading(path_out.at(0.0).1);
-    let mut root = vec![
-        RootSegment::Walk {
-            t0: 0.0,
-            t1: t_turn,
-            path: path_in,
-            ramp: 0.8,
-        },
-        RootSegment::Turn {
-            t0: t_turn,
-            t1: t_down,
-            at: stand,
-            from: arrive,
-            to: 0.0,
-        },
-    ];
-    match seated_hips {
-        Some(hips) => root.extend([
-            RootSegment::SitDown {
-                t0: t_down,
-                t1: t_at,
-                from: stand,
-                seat: hips,
-                yaw: 0.0,
-            },
-            RootSegment::Sit {
-                t0: t_at,
-                t1: t_up,
-                seat: hips,
-                yaw: 0.0,
-            },
-            RootSegment::StandUp {
-                t0: t_up,
-                t1: t_leave,
-                seat: hips,
-                to: stand,
-                yaw: 0.0,
-            },
-        ]),
-        None => root.push(RootSegment::Stand {
-            t0: t_down,
-            t1: t_leave,
-            at: stand,
-            yaw: 0.0,
-        }),
     }
-    root.extend([
-        RootSegment::Turn {
-            t0: t_leave,
-            t1: t_walk,
-            at: stand,
-            from: 0.0,
-            to: leave,
-        },
-        RootSegment::Walk {
-            t0: t_walk,
-            t1: t_end,
-            path: path_out,
-            ramp: 0.8,
-        },
-    ]);
 
-    let mut plan = Plan {
-        height: h,
-        fps: 30.0,
-        root,
-        hands: [Vec::new(), Vec::new()],
-        feet: [Vec::new(), Vec::new()],
-        lean: Vec::new(),
-        gaze: Vec::new(),
-        seat_label: seat.map(|s| s.label),
-    };
-    // Seated: the hands rest on the thighs under everything else.
-    let base_lean = if posture == Posture::Sit { 0.08 } else { 0.0 };
-    let ctx = Reach {
-        skel: &skel,
-        scene,
-        hips: seated_hips.unwrap_or(Vec3::new(stand.x, 0.93 * s, stand.y)),
-        pelvis_pitch: if posture == Posture::Sit { -0.08 } else { 0.0 },
-        base_lean,
-        feet: [0usize, 1].map(|side| FootTarget {
-            ankle: Vec3::new(
-                stand.x + if side == 0 { 0.1 } else { -0.1 } * s,
-                0.08 * s,
-                stand.y,
-            ),
-            yaw: 0.0,
-            pitch: 0.0,
-        }),
-    };
-    let lap = seated_hips
-        .map(|hips| [1.0f32, -1.0].map(|x| hips + Vec3::new(x * 0.11 * s, 0.10 * s, 0.27 * s)));
-    if let Some(lap) = lap {
-        for (goals, &at) in plan.hands.iter_mut().zip(&lap) {
-            goals.push(HandGoal {
-                t0: t_down + 0.2,
-                t1: t_leave - 0.2,
+    /// The hips on the seat: at a desk people sit toward the front of the seat; elsewhere well
+    /// back on it.
+    fn seated_hips(&self) -> Result<Option<Vec3>, BindError> {
+        let Some(seat) = self.seat else {
+            return Ok(None);
+        };
+        let z = match self.desk {
+            Some(_) => {
+                seat.center.z + (z_half_extent(seat) - DESK_SEAT_FRONT).clamp(0.0, DESK_SEAT_MAX)
+            }
+            None => seat.center.z - SEAT_BACK,
+        };
+        let top = surface_point(self.scene, seat.center.x, z, seat.label)
+            .ok_or(BindError::SeatNotFound(seat.label))?;
+        Ok(Some(
+            top + Vec3::Y * (sensor_radius(Joint::Hips, self.h) - 0.01),
+        ))
+    }
+
+    /// Walk in, turn to face +Z, sit (or stand) through the activities, rise, turn, walk out.
+    fn root_segments(&self, tl: &Timeline, stand: Vec2, hips: Option<Vec3>) -> Vec<RootSegment> {
+        let kind = self.layout.kind;
+        let path_in = path_to(stand, self.script.approach, kind);
+        let arrive = heading(path_in.at(path_in.length()).1);
+        let path_out = reverse(&path_to(stand, self.script.exit, kind));
+        let leave = heading(path_out.at(0.0).1);
+        let mut root = vec![
+            RootSegment::Walk {
+                t0: 0.0,
+                t1: tl.turn,
+                path: path_in,
+                ramp: 0.8,
+            },
+            RootSegment::Turn {
+                t0: tl.turn,
+                t1: tl.down,
+                at: stand,
+                from: arrive,
+                to: 0.0,
+            },
+        ];
+        match hips {
+            Some(seat) => root.extend([
+                RootSegment::SitDown {
+                    t0: tl.down,
+                    t1: tl.at,
+                    from: stand,
+                    seat,
+                    yaw: 0.0,
+                },
+                RootSegment::Sit {
+                    t0: tl.at,
+                    t1: tl.up,
+                    seat,
+                    yaw: 0.0,
+                },
+                RootSegment::StandUp {
+                    t0: tl.up,
+                    t1: tl.leave,
+                    seat,
+                    to: stand,
+                    yaw: 0.0,
+                },
+            ]),
+            None => root.push(RootSegment::Stand {
+                t0: tl.down,
+                t1: tl.leave,
+                at: stand,
+                yaw: 0.0,
+            }),
+        }
+        root.extend([
+            RootSegment::Turn {
+                t0: tl.leave,
+                t1: tl.walk,
+                at: stand,
+                from: 0.0,
+                to: leave,
+            },
+            RootSegment::Walk {
+                t0: tl.walk,
+                t1: tl.end,
+                path: path_out,
+                ramp: 0.8,
+            },
+        ]);
+        root
+    }
+
+    /// The body at the furniture for reach queries: seated on the seat, or standing at the spot.
+    fn reach(&self, stand: Vec2, seated_hips: Option<Vec3>) -> Reach<'_> {
+        let (s, sit) = (self.s, self.posture == Posture::Sit);
+        Reach {
+            skel: &self.skel,
+            scene: self.scene,
+            hips: seated_hips.unwrap_or(Vec3::new(stand.x, P.standing_hips * s, stand.y)),
+            pelvis_pitch: if sit { SEATED_PELVIS_PITCH } else { 0.0 },
+            base_lean: if sit { SEATED_LEAN } else { 0.0 },
+            feet: [0usize, 1].map(|side| FootTarget {
+                ankle: Vec3::new(
+                    stand.x + side_sign(side) * P.stance_half_width * s,
+                    P.ankle_height * s,
+                    stand.y,
+                ),
+                yaw: 0.0,
+                pitch: 0.0,
+            }),
+        }
+    }
+
+    /// Resting wrists on the thighs, `[left, right]`.
+    fn lap(&self, hips: Vec3) -> [Vec3; 2] {
+        let (s, w) = (self.s, P.lap_wrist);
+        [1.0f32, -1.0].map(|x| hips + Vec3::new(x * w.x * s, w.y * s, w.z * s))
+    }
+
+    /// Seated: the hands rest on the thighs under everything else.
+    fn lap_goals(&self, tl: &Timeline, lap: [Vec3; 2]) -> [Vec<HandGoal>; 2] {
+        lap.map(|at| {
+            vec![HandGoal {
+                t0: tl.down + 0.2,
+                t1: tl.leave - 0.2,
                 blend: 0.6,
                 motion: HandMotion::Fixed(at),
                 touches: None,
-            });
-        }
+            }]
+        })
     }
 
-    // Seated feet: on the floor below the knees if the legs reach it, else on the chair's
-    // footrest, else dangling.
-    if let (Some(hips), Some(seat)) = (seated_hips, seat) {
+    /// Seated feet: on the floor below the knees if the legs reach it, else on the chair's
+    /// footrest, else dangling.
+    fn seated_feet(&self, tl: &Timeline, hips: Vec3, seat: &Surface) -> [Vec<HandGoal>; 2] {
+        let (s, skel) = (self.s, &self.skel);
         let leg = 0.97
             * (skel.offsets[Joint::LeftLeg.index()].length()
                 + skel.offsets[Joint::LeftFoot.index()].length());
-        for (side, goals) in plan.feet.iter_mut().enumerate() {
-            let sign = if side == 0 { 1.0 } else { -1.0 };
-            let hip = hips + Vec3::new(sign * 0.09 * s, -0.05 * s, 0.0);
+        [0usize, 1].map(|side| {
+            let sign = side_sign(side);
+            let hip = hips + Vec3::new(sign * P.hip_joint.x * s, -P.hip_joint.y * s, 0.0);
             let reaches = |a: Vec3| a.distance(hip) <= leg;
-            // The first floor spot below and ahead of the knee where the foot and toe spheres
-            // are clear of the furniture (a sofa's base reaches forward below the cushions).
-            let foot_r = sensor_radius(Joint::LeftFoot, h) - 0.008;
-            let toe_r = sensor_radius(Joint::LeftToeBase, h) - 0.008;
-            let toe = Vec3::new(0.0, -0.06, 0.13) * s;
-            let floor = (0..16)
-                .map(|k| {
-                    Vec3::new(
-                        hip.x + sign * 0.01,
-                        0.08 * s,
-                        hips.z + (0.32 + 0.02 * k as f32) * s,
-                    )
-                })
-                .find(|&a| {
-                    scene.closest_furniture_point(a, foot_r).is_none()
-                        && scene.closest_furniture_point(a + toe, toe_r).is_none()
-                })
-                .unwrap_or(Vec3::new(hip.x, 0.08 * s, hips.z + 0.36 * s));
-            let rest = scene
-                .cast_ray(
-                    Vec3::new(hip.x, hips.y - 0.25 * s, hips.z + 0.22 * s),
-                    Vec3::NEG_Y,
-                )
-                .filter(|h| h.label == seat.label && h.point.y > 0.15)
-                .map(|h| h.point + Vec3::Y * (0.085 * s));
+            let floor = self.floor_spot(hips, hip, sign);
             let (at, touches) = if reaches(floor) {
                 (floor, Some(Label::Ground))
-            } else if let Some(r) = rest.filter(|r| reaches(*r)) {
+            } else if let Some(r) = self.footrest(hips, hip, seat).filter(|r| reaches(*r)) {
                 (r, Some(seat.label))
             } else {
                 (hip + Vec3::new(0.0, -0.9 * leg, 0.35 * leg), None)
             };
             // Step there once the pelvis is nearly on the seat (earlier, the legs cannot
             // reach a spot below the knees), and back as it starts to rise.
-            goals.push(HandGoal {
-                t0: t_at - 0.3,
-                t1: t_up + 0.3,
+            vec![HandGoal {
+                t0: tl.at - 0.3,
+                t1: tl.up + 0.3,
                 blend: 0.5,
                 motion: HandMotion::Fixed(at),
                 touches,
-            });
+            }]
+        })
+    }
+
+    /// The first floor spot below and ahead of the knee where the foot and toe spheres are
+    /// clear of the furniture (a sofa's base reaches forward below the cushions).
+    fn floor_spot(&self, hips: Vec3, hip: Vec3, sign: f32) -> Vec3 {
+        let (s, h, scene) = (self.s, self.h, self.scene);
+        let foot_r = sensor_radius(Joint::LeftFoot, h) - 0.008;
+        let toe_r = sensor_radius(Joint::LeftToeBase, h) - 0.008;
+        let toe = P.toe * s;
+        (0..16)
+            .map(|k| {
+                Vec3::new(
+                    hip.x + sign * 0.01,
+                    P.ankle_height * s,
+                    hips.z + (P.floor_foot_start + P.floor_foot_step * k as f32) * s,
+                )
+            })
+            .find(|&a| {
+                scene.closest_furniture_point(a, foot_r).is_none()
+                    && scene.closest_furniture_point(a + toe, toe_r).is_none()
+            })
+            .unwrap_or(Vec3::new(
+                hip.x,
+                P.ankle_height * s,
+                hips.z + P.floor_foot_fallback * s,
+            ))
+    }
+
+    /// The ankle on the chair's footrest below the thigh, if it has one.
+    fn footrest(&self, hips: Vec3, hip: Vec3, seat: &Surface) -> Option<Vec3> {
+        let s = self.s;
+        self.scene
+            .cast_ray(
+                Vec3::new(
+                    hip.x,
+                    hips.y - P.footrest_probe.x * s,
+                    hips.z + P.footrest_probe.y * s,
+                ),
+                Vec3::NEG_Y,
+            )
+            .filter(|h| h.label == seat.label && h.point.y > 0.15)
+            .map(|h| h.point + Vec3::Y * (P.footrest_ankle * s))
+    }
+
+    /// Each script step in turn: adapt it to the layout, place its hand goals, lean to reach
+    /// them, and layer them over the plan. Returns the activities as performed.
+    fn perform_steps(
+        &self,
+        plan: &mut Plan,
+        adaptations: &mut Vec<String>,
+        at: &Spots,
+    ) -> Result<Vec<Activity>, BindError> {
+        let mut activities = Vec::with_capacity(self.script.steps.len());
+        let mut t = at.tl.at;
+        for step in &self.script.steps {
+            let (t0, t1) = (t, t + step.duration);
+            t = t1;
+            let mut activity = adapt(step.activity, self.layout, self.posture, adaptations);
+            // Goals start a little before the step so hands arrive as it begins.
+            let (g0, g1) = (t0 - 0.3, t1 + 0.3);
+            let mut goals = self.step_goals(activity, at);
+            if activity == Activity::LeanBack {
+                self.lean_back(plan, adaptations, at, (g0, g1));
+            }
+            if let Some(lean) = self.lean_to_reach(&mut activity, &mut goals, adaptations, at)? {
+                plan.lean.push(LeanGoal {
+                    t0: g0,
+                    t1: g1,
+                    ..lean
+                });
+            }
+            activities.push(activity);
+            push_hand_goals(plan, goals.hands, (g0, g1));
+            if let Some(at) = goals.gaze {
+                plan.gaze.push(GazeGoal { t0: g0, t1: g1, at });
+            }
+        }
+        Ok(activities)
+    }
+
+    /// Where the hands and eyes go for one activity.
+    fn step_goals(&self, activity: Activity, at: &Spots) -> StepGoals {
+        match activity {
+            Activity::Rest | Activity::LeanBack => StepGoals::default(),
+            Activity::HandsOnArmrests => self.armrest_goals(),
+            Activity::HandsOnDesk | Activity::WriteOnDesk => self.desk_goals(activity),
+            Activity::HandsOnBed => at
+                .seated_hips
+                .map_or_else(StepGoals::default, |hips| self.bed_goals(hips)),
+            Activity::WriteOnBoard | Activity::PointAtBoard => self.board_goals(activity, at.stand),
         }
     }
 
-    let write_side = if script.right_handed { 1 } else { 0 };
-    let hand_x = |side: usize| if side == 0 { 1.0 } else { -1.0 };
-    let rest = wrist_rest(h);
-    let mut activities = Vec::with_capacity(script.steps.len());
-    let mut t = t_at;
-    for step in &script.steps {
-        let (t0, t1) = (t, t + step.duration);
-        t = t1;
-        let activity = adapt(step.activity, layout, posture, &mut adaptations);
-        activities.push(activity);
-        // Goals start a little before the step so hands arrive as it begins.
-        let (g0, g1) = (t0 - 0.3, t1 + 0.3);
-        let mut goals: [Option<(HandMotion, Label)>; 2] = [None, None];
-        let mut gaze = None;
-        match activity {
-            Activity::Rest => {}
-            Activity::HandsOnArmrests => {
-                for (side, role) in [
-                    (0, SurfaceRole::ArmrestLeft),
-                    (1, SurfaceRole::ArmrestRight),
-                ] {
-                    if let Some(a) = layout.surface(role) {
-                        let p = a.center + Vec3::Z * (0.3 * z_half_extent(a));
-                        if let Some(top) = surface_point(scene, p.x, p.z, a.label) {
-                            goals[side] = Some((HandMotion::Fixed(top + Vec3::Y * rest), a.label));
-                        }
-                    }
-                }
-            }
-            Activity::HandsOnDesk | Activity::WriteOnDesk => {
-                let d = desk.expect("adapt keeps desk activities only with a desk");
-                let near = d.center.z - z_half_extent(d);
-                let half_w = d.half_u.x.abs() + d.half_v.x.abs();
-                for (side, goal) in goals.iter_mut().enumerate() {
-                    let writing = activity == Activity::WriteOnDesk && side == write_side;
-                    let x = (hand_x(side) * if writing { 0.1 } else { 0.18 } * s)
-                        .clamp(-half_w + 0.08, half_w - 0.08);
-                    let z = near + if writing { 0.1 } else { 0.08 } * s;
-                    let Some(top) = surface_point(scene, x, z, d.label) else {
-                        continue;
-                    };
-                    let wrist = top + Vec3::Y * rest;
-                    let motion = if writing {
-                        gaze = Some(top);
-                        HandMotion::Strokes {
-                            center: wrist,
-                            u: Vec3::X * 0.035 * s,
-                            v: Vec3::Z * 0.02 * s,
-                            freq: script.stroke_hz,
-                        }
-                    } else {
-                        HandMotion::Fixed(wrist)
-                    };
-                    *goal = Some((motion, d.label));
-                }
-                gaze = gaze.or(Some(d.center));
-            }
-            Activity::HandsOnBed => {
-                if let Some(hips) = seated_hips {
-                    for (side, goal) in goals.iter_mut().enumerate() {
-                        let x = hips.x + hand_x(side) * 0.3 * s;
-                        if let Some(top) = surface_point(scene, x, hips.z + 0.1 * s, Label::Bed) {
-                            *goal = Some((HandMotion::Fixed(top + Vec3::Y * rest), Label::Bed));
-                        }
-                    }
-                }
-            }
-            Activity::WriteOnBoard | Activity::PointAtBoard => {
-                let b = board.expect("adapt keeps board activities only with a board");
-                let n = b.normal;
-                let on_board = |x: f32, y: f32| {
-                    let origin = Vec3::new(x, y, stand.y);
-                    scene
-                        .cast_ray(origin, -n)
-                        .filter(|h| h.label == b.label)
-                        .map(|h| h.point + n * rest)
-                };
-                let side = write_side;
-                let x = hand_x(side) * 0.12 * s;
-                let y = 1.35 * s;
-                if activity == Activity::WriteOnBoard {
-                    if let Some(w) = on_board(x, y) {
-                        gaze = Some(w);
-                        goals[side] = Some((
-                            HandMotion::Strokes {
-                                center: w,
-                                u: Vec3::X * 0.05 * s,
-                                v: Vec3::Y * 0.03 * s,
-                                freq: script.stroke_hz,
-                            },
-                            b.label,
-                        ));
-                    }
-                } else {
-                    let points: Vec<Vec3> = [(0.0, 0.1), (0.15, -0.05), (-0.1, -0.1)]
-                        .iter()
-                        .filter_map(|&(dx, dy)| on_board(x + hand_x(side) * dx * s, y + dy * s))
-                        .collect();
-                    if !points.is_empty() {
-                        gaze = Some(points[0]);
-                        goals[side] = Some((HandMotion::Points { points, dwell: 0.7 }, b.label));
-                    }
-                }
-            }
-            Activity::LeanBack => {
-                let back = layout
-                    .surface(SurfaceRole::Backrest)
-                    .expect("adapt keeps lean-back only with a backrest");
-                let lean = ctx.lean_to_touch(scene, back.label, lap.unwrap_or([ctx.hips; 2]));
-                match lean {
-                    Some(lean) => plan.lean.push(LeanGoal {
-                        t0: g0,
-                        t1: g1,
-                        blend: 0.7,
-                        lean: lean - base_lean,
-                        hips_drop: 0.0,
-                        touches: Some(back.label),
-                    }),
-                    None => {
-                        adaptations.push("lean_back → rest: the backrest is out of reach".into())
-                    }
+    fn armrest_goals(&self) -> StepGoals {
+        let mut g = StepGoals::default();
+        for (side, role) in [
+            (0, SurfaceRole::ArmrestLeft),
+            (1, SurfaceRole::ArmrestRight),
+        ] {
+            if let Some(a) = self.layout.surface(role) {
+                let p = a.center + Vec3::Z * (0.3 * z_half_extent(a));
+                if let Some(top) = surface_point(self.scene, p.x, p.z, a.label) {
+                    g.hands[side] = Some((HandMotion::Fixed(top + Vec3::Y * self.rest()), a.label));
                 }
             }
         }
+        g
+    }
+
+    /// Both hands on the desk's near edge; writing, the writing hand strokes on it.
+    fn desk_goals(&self, activity: Activity) -> StepGoals {
+        let s = self.s;
+        let d = self
+            .desk
+            .expect("adapt keeps desk activities only with a desk");
+        let near = d.center.z - z_half_extent(d);
+        let half_w = d.half_u.x.abs() + d.half_v.x.abs();
+        let mut g = StepGoals::default();
+        for side in 0..2 {
+            let writing = activity == Activity::WriteOnDesk && side == self.write_side();
+            let (x, z) = if writing {
+                (P.desk_hand_x.1, P.desk_hand_in.1)
+            } else {
+                (P.desk_hand_x.0, P.desk_hand_in.0)
+            };
+            let x = (side_sign(side) * x * s).clamp(-half_w + 0.08, half_w - 0.08);
+            let Some(top) = surface_point(self.scene, x, near + z * s, d.label) else {
+                continue;
+            };
+            let wrist = top + Vec3::Y * self.rest();
+            let motion = if writing {
+                g.gaze = Some(top);
+                HandMotion::Strokes {
+                    center: wrist,
+                    u: Vec3::X * P.desk_stroke.x * s,
+                    v: Vec3::Z * P.desk_stroke.y * s,
+                    freq: self.script.stroke_hz,
+                }
+            } else {
+                HandMotion::Fixed(wrist)
+            };
+            g.hands[side] = Some((motion, d.label));
+        }
+        g.gaze = g.gaze.or(Some(d.center));
+        g
+    }
+
+    /// Hands on the mattress beside the hips.
+    fn bed_goals(&self, hips: Vec3) -> StepGoals {
+        let s = self.s;
+        let mut g = StepGoals::default();
+        for side in 0..2 {
+            let x = hips.x + side_sign(side) * P.bed_hand.x * s;
+            if let Some(top) = surface_point(self.scene, x, hips.z + P.bed_hand.y * s, Label::Bed) {
+                g.hands[side] = Some((HandMotion::Fixed(top + Vec3::Y * self.rest()), Label::Bed));
+            }
+        }
+        g
+    }
+
+    /// The writing hand strokes on the board, or points at a few spots on it.
+    fn board_goals(&self, activity: Activity, stand: Vec2) -> StepGoals {
+        let (s, rest) = (self.s, self.rest());
+        let b = self
+            .board
+            .expect("adapt keeps board activities only with a board");
+        let n = b.normal;
+        let on_board = |x: f32, y: f32| {
+            self.scene
+                .cast_ray(Vec3::new(x, y, stand.y), -n)
+                .filter(|h| h.label == b.label)
+                .map(|h| h.point + n * rest)
+        };
+        let side = self.write_side();
+        let x = side_sign(side) * P.board_hand.x * s;
+        let y = P.board_hand.y * s;
+        let mut g = StepGoals::default();
+        if activity == Activity::WriteOnBoard {
+            if let Some(w) = on_board(x, y) {
+                g.gaze = Some(w);
+                g.hands[side] = Some((
+                    HandMotion::Strokes {
+                        center: w,
+                        u: Vec3::X * P.board_stroke.x * s,
+                        v: Vec3::Y * P.board_stroke.y * s,
+                        freq: self.script.stroke_hz,
+                    },
+                    b.label,
+                ));
+            }
+        } else {
+            let points: Vec<Vec3> = P
+                .board_points
+                .iter()
+                .filter_map(|&(dx, dy)| on_board(x + side_sign(side) * dx * s, y + dy * s))
+                .collect();
+            if !points.is_empty() {
+                g.gaze = Some(points[0]);
+                g.hands[side] = Some((HandMotion::Points { points, dwell: 0.7 }, b.label));
+            }
+        }
+        g
+    }
+
+    /// Lean back until the upper back touches the backrest (or note that it cannot).
+    fn lean_back(
+        &self,
+        plan: &mut Plan,
+        adaptations: &mut Vec<String>,
+        at: &Spots,
+        (t0, t1): (f32, f32),
+    ) {
+        let back = self
+            .layout
+            .surface(SurfaceRole::Backrest)
+            .expect("adapt keeps lean-back only with a backrest");
+        let r = at.reach;
+        match r.lean_to_touch(self.scene, back.label, at.lap.unwrap_or([r.hips; 2])) {
+            Some(lean) => plan.lean.push(LeanGoal {
+                t0,
+                t1,
+                blend: 0.7,
+                lean: lean - r.base_lean,
+                hips_drop: 0.0,
+                touches: Some(back.label),
+            }),
+            None => adaptations.push("lean_back → rest: the backrest is out of reach".into()),
+        }
+    }
+
+    /// The lean (and, standing, knee bend) that brings the wrists to their goals, as a lean goal
+    /// whose span the caller sets; `None` when no extra lean is needed. Armrests or a mattress
+    /// out of reach turn the step into a rest (the hands stay on the thighs).
+    fn lean_to_reach(
+        &self,
+        activity: &mut Activity,
+        goals: &mut StepGoals,
+        adaptations: &mut Vec<String>,
+        at: &Spots,
+    ) -> Result<Option<LeanGoal>, BindError> {
         let targets: Vec<(usize, Vec3)> = goals
+            .hands
             .iter()
             .enumerate()
             .filter_map(|(side, g)| g.as_ref().map(|(m, _)| (side, motion_center(m))))
             .collect();
-        if !targets.is_empty() {
-            match ctx.lean_to_reach(&targets, lap) {
-                Some((lean, hips_drop)) => {
-                    if lean > base_lean + 1e-3 || hips_drop > 0.0 {
-                        plan.lean.push(LeanGoal {
-                            t0: g0,
-                            t1: g1,
-                            blend: 0.6,
-                            lean: lean - base_lean,
-                            hips_drop,
-                            touches: None,
-                        });
-                    }
-                }
-                // Armrests or a mattress out of reach: the hands stay on the thighs.
-                None if matches!(activity, Activity::HandsOnArmrests | Activity::HandsOnBed) => {
-                    adaptations.push(format!("{activity:?} → Rest: out of reach"));
-                    *activities.last_mut().expect("pushed above") = Activity::Rest;
-                    goals = [None, None];
-                    gaze = None;
-                }
-                None => {
-                    return Err(BindError::Unreachable {
-                        activity,
-                        what: "surface",
-                        lean: MAX_REACH_LEAN,
-                    });
-                }
-            }
+        if targets.is_empty() {
+            return Ok(None);
         }
-        const HAND_BLEND: f32 = 0.55;
-        for (side, g) in goals.into_iter().enumerate() {
-            if let Some((motion, label)) = g {
-                // Hand over from the previous surface goal without dipping toward the idle arm:
-                // the previous goal stays fully on until this one has blended in (the later goal
-                // is layered over the earlier).
-                if let Some(prev) = plan.hands[side].last_mut()
-                    && prev.touches.is_some()
-                    && prev.t1 >= g0
-                {
-                    prev.t1 = prev.t1.max(g0 + HAND_BLEND + prev.blend);
-                }
-                plan.hands[side].push(HandGoal {
-                    t0: g0,
-                    t1: g1,
-                    blend: HAND_BLEND,
-                    motion,
-                    touches: Some(label),
-                });
+        let base = at.reach.base_lean;
+        match at.reach.lean_to_reach(&targets, at.lap) {
+            Some((lean, hips_drop)) => {
+                Ok((lean > base + 1e-3 || hips_drop > 0.0).then_some(LeanGoal {
+                    t0: 0.0,
+                    t1: 0.0,
+                    blend: 0.6,
+                    lean: lean - base,
+                    hips_drop,
+                    touches: None,
+                }))
             }
-        }
-        if let Some(at) = gaze {
-            plan.gaze.push(GazeGoal { t0: g0, t1: g1, at });
+            None if matches!(activity, Activity::HandsOnArmrests | Activity::HandsOnBed) => {
+                adaptations.push(format!("{activity:?} → Rest: out of reach"));
+                *activity = Activity::Rest;
+                *goals = StepGoals::default();
+                Ok(None)
+            }
+            None => Err(BindError::Unreachable {
+                activity: *activity,
+                what: "surface",
+                lean: MAX_REACH_LEAN,
+            }),
         }
     }
-    Ok(Bound {
-        plan,
-        posture,
-        activities,
-        adaptations,
-    })
+
+    fn write_side(&self) -> usize {
+        if self.script.right_handed { 1 } else { 0 }
+    }
+
+    /// Offset of a resting wrist above a surface.
+    fn rest(&self) -> f32 {
+        wrist_rest(self.h)
+    }
 }
 
-/// The adaptation rules of issue 3 §4: use what the layout has.
+/// Layer one step's surface goals over each hand's earlier goals.
+fn push_hand_goals(plan: &mut Plan, hands: [Option<(HandMotion, Label)>; 2], (g0, g1): (f32, f32)) {
+    for (side, g) in hands.into_iter().enumerate() {
+        let Some((motion, label)) = g else { continue };
+        // Hand over from the previous surface goal without dipping toward the idle arm: the
+        // previous goal stays fully on until this one has blended in (the later goal is
+        // layered over the earlier).
+        if let Some(prev) = plan.hands[side].last_mut()
+            && prev.touches.is_some()
+            && prev.t1 >= g0
+        {
+            prev.t1 = prev.t1.max(g0 + HAND_BLEND + prev.blend);
+        }
+        plan.hands[side].push(HandGoal {
+            t0: g0,
+            t1: g1,
+            blend: HAND_BLEND,
+            motion,
+            touches: Some(label),
+        });
+    }
+}
+
+/// The adaptation rules (docs/DATA.md "What is generated"): use what the layout has.
 fn adapt(a: Activity, layout: &Layout, posture: Posture, notes: &mut Vec<String>) -> Activity {
     let has = |r| layout.surface(r).is_some();
     let seated = posture == Posture::Sit;
@@ -714,9 +951,9 @@ fn clear_to_stand(scene: &Scene, skel: &Skeleton, at: Vec2, yaws: &[f32], stride
             let rot = glam::Quat::from_rotation_y(yaw);
             let feet = [1.0f32, -1.0].map(|side| {
                 let fore = side * k * stride * 0.5;
-                let mut ankle =
-                    Vec3::new(at.x, 0.0, at.y) + rot * Vec3::new(side * 0.1 * s, 0.0, fore);
-                ankle.y = 0.08 * s;
+                let mut ankle = Vec3::new(at.x, 0.0, at.y)
+                    + rot * Vec3::new(side * P.stance_half_width * s, 0.0, fore);
+                ankle.y = P.ankle_height * s;
                 FootTarget {
                     ankle,
                     yaw: yaw + side * 0.08,
@@ -724,7 +961,7 @@ fn clear_to_stand(scene: &Scene, skel: &Skeleton, at: Vec2, yaws: &[f32], stride
                 }
             });
             let t = BodyTargets {
-                hips: Vec3::new(at.x, 0.93 * s, at.y),
+                hips: Vec3::new(at.x, P.standing_hips * s, at.y),
                 yaw,
                 pelvis_pitch: 0.0,
                 lean: 0.0,
