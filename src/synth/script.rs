@@ -1,8 +1,8 @@
 //! Scripts: what a clip shows — approach, posture, a sequence of activities, exit — independent
 //! of the exact furniture. `bind` places a script in a concrete layout by querying its surfaces
-//! and its scene, adapting activities the layout cannot host (docs/DATA.md "What is generated"). Binding the
-//! same script to two layouts gives a source clip and its ground-truth target with the same
-//! timings (paired execution).
+//! and its scene, adapting activities the layout cannot host (docs/DATA.md "What is
+//! generated"). Binding the same script to two layouts gives a source clip and its ground-truth
+//! target with the same timings (paired execution).
 
 use super::furniture::{Layout, LayoutKind, Surface, SurfaceRole};
 use super::motion::body::{self, BodyTargets, FootTarget, HandTarget};

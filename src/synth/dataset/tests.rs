@@ -1,4 +1,10 @@
 use super::*;
+use crate::scene::LABEL_COUNT;
+use crate::sensing::cylinder::CYLINDER_LEN;
+use crate::sensing::rays::{PATTERN, RAY_COUNT};
+use crate::sensing::voxel::VOXEL_LEN;
+use crate::skeleton::EFFECTOR_COUNT;
+use std::time::Instant;
 
 fn tiny(out: &Path, seed: u64) -> DatasetConfig {
     DatasetConfig {
@@ -92,11 +98,11 @@ fn same_seed_same_bytes_and_layout_matches_sensing() {
         let r = &c["report"];
         assert!(
             r["max_penetration"].as_f64().unwrap()
-                <= super::super::check::MAX_PENETRATION as f64 + 1e-6
+                <= crate::synth::check::MAX_PENETRATION as f64 + 1e-6
         );
         assert!(
             r["foot_sliding"].as_f64().unwrap()
-                <= super::super::check::MAX_FOOT_SLIDING as f64 + 1e-6
+                <= crate::synth::check::MAX_FOOT_SLIDING as f64 + 1e-6
         );
     }
 
