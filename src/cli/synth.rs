@@ -31,6 +31,14 @@ pub struct Args {
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
+    /// Perform every script in a drawn style: trunk lean from slouched to elbows on the knees,
+    /// crossed or tucked legs, clasped or holding hands, turned to one side, asymmetric arms,
+    /// and varied walking speed, cadence, arm swing and lean (docs/DATA.md "Variety"). Style
+    /// draws come from their own RNG streams: layouts and scripts are those of the same seed
+    /// without it. Off by default: the default dataset is the script average the shipped models
+    /// were trained on.
+    #[arg(long)]
+    pub variety: bool,
     /// Also write a contact sheet PNG (one row per layout kind) here.
     #[arg(long)]
     pub sheet: Option<PathBuf>,
@@ -54,6 +62,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         seed: a.seed,
         shard_frames: a.shard_frames,
         force: a.force,
+        variety: a.variety,
     };
     let bar = Mutex::new(None::<(String, ProgressBar)>);
     let style = ProgressStyle::with_template(

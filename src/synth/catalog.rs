@@ -3,6 +3,7 @@
 
 use super::furniture::{LayoutKind, Split};
 use super::script::{Activity, Approach, Script, Step};
+use super::style::{Style, sample_style};
 use rand::seq::IndexedRandom;
 use rand::{Rng, RngExt};
 
@@ -86,9 +87,8 @@ pub fn sample_script(kind: LayoutKind, split: Split, rng: &mut impl Rng) -> Scri
     }
     Script {
         height: rng.random_range(HEIGHT_RANGE.0..HEIGHT_RANGE.1),
-        // Curved paths are ~15 % longer than the straight distance; ramps add ~0.8 s.
-        walk_in: 1.15 * approach_in.distance / speed_in + 0.8,
-        walk_out: 1.15 * exit.distance / speed_out + 0.8,
+        walk_in: walk_time(approach_in.distance, speed_in),
+        walk_out: walk_time(exit.distance, speed_out),
         approach: approach_in,
         exit,
         turn: rng.random_range(0.8..1.2),
@@ -96,5 +96,43 @@ pub fn sample_script(kind: LayoutKind, split: Split, rng: &mut impl Rng) -> Scri
         steps,
         right_handed: rng.random_bool(0.85),
         stroke_hz: rng.random_range(1.0..1.8),
+        style: Style::default(),
     }
+}
+
+/// Seconds to walk a path whose ends are `distance` apart at `speed`: curved paths are ~15 %
+/// longer than the straight distance; ramps add ~0.8 s.
+fn walk_time(distance: f32, speed: f32) -> f32 {
+    1.15 * distance / speed + 0.8
+}
+
+/// Rest steps a varied script gets when it has none, seconds (the style shows while resting).
+pub const STYLE_REST: (f32, f32) = (2.5, 4.5);
+
+/// `script` performed in a style drawn from `rng` (docs/DATA.md "Variety"): seated styles where
+/// the layout has a seat, the walk at the style's speed, and a rest step for the style to show
+/// in when the script has none. Draws only from `rng`, so the script's own draws are unchanged.
+pub fn styled(mut script: Script, kind: LayoutKind, rng: &mut impl Rng) -> Script {
+    let seated = matches!(
+        kind,
+        LayoutKind::Chair
+            | LayoutKind::ChairDesk
+            | LayoutKind::HighChairHighDesk
+            | LayoutKind::Bed
+            | LayoutKind::Sofa
+    );
+    let style = sample_style(seated, rng);
+    if let Some(v) = style.gait.speed {
+        script.walk_in = walk_time(script.approach.distance, v);
+        script.walk_out = walk_time(script.exit.distance, v);
+    }
+    let rest = rng.random_range(STYLE_REST.0..STYLE_REST.1);
+    if !script.steps.iter().any(|s| s.activity == Activity::Rest) {
+        script.steps.push(Step {
+            activity: Activity::Rest,
+            duration: rest,
+        });
+    }
+    script.style = style;
+    script
 }

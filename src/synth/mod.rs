@@ -11,3 +11,4 @@ pub mod pairs;
 pub mod preview;
 pub mod sample;
 pub mod script;
+pub mod style;

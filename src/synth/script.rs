@@ -8,6 +8,7 @@ use super::furniture::{Layout, LayoutKind, Surface, SurfaceRole};
 use super::motion::body::{self, BodyTargets, FootTarget, HandTarget};
 use super::motion::curve::GroundPath;
 use super::motion::plan::{GazeGoal, HandGoal, HandMotion, LeanGoal, Plan, RootSegment};
+use super::style::{Style, StyleKind};
 use crate::scene::{Label, Scene};
 use crate::sensing::root::wrap_angle;
 use crate::skeleton::{CONTACT_SENSORS, GlobalPose, Joint, Skeleton};
@@ -16,7 +17,8 @@ use serde::{Deserialize, Serialize};
 use std::f32::consts::PI;
 
 mod proportions;
-pub use proportions::{BodyProportions, PROPORTIONS};
+mod styled;
+pub use proportions::{BodyProportions, PROPORTIONS, STYLE_POSES, StylePoses};
 use proportions::{
     DESK_SEAT_FRONT, DESK_SEAT_MAX, PROPORTIONS as P, SEAT_BACK, SEATED_LEAN, SEATED_PELVIS_PITCH,
 };
@@ -71,6 +73,10 @@ pub struct Script {
     pub right_handed: bool,
     /// Writing stroke frequency, Hz.
     pub stroke_hz: f32,
+    /// How the performer carries themselves at rest and walks (docs/DATA.md "Variety"); the
+    /// default, the script average, is left out of the manifest.
+    #[serde(default, skip_serializing_if = "Style::is_default")]
+    pub style: Style,
 }
 
 impl Script {
@@ -224,6 +230,7 @@ pub fn bind(script: &Script, layout: &Layout, scene: &Scene) -> Result<Bound, Bi
         lean: Vec::new(),
         gaze: Vec::new(),
         seat_label: b.seat.map(|s| s.label),
+        gait: script.style.gait,
     };
     let reach = b.reach(stand, seated_hips);
     let lap = seated_hips.map(|hips| b.lap(hips));
@@ -633,6 +640,9 @@ impl<'a> Binder<'a> {
                     ..lean
                 });
             }
+            if activity == Activity::Rest && !self.script.style.is_default() {
+                self.style_goals(plan, at, (g0, g1));
+            }
             activities.push(activity);
             push_hand_goals(plan, goals.hands, (g0, g1));
             if let Some(at) = goals.gaze {
@@ -785,6 +795,7 @@ impl<'a> Binder<'a> {
                 t1,
                 blend: 0.7,
                 lean: lean - r.base_lean,
+                twist: 0.0,
                 hips_drop: 0.0,
                 touches: Some(back.label),
             }),
@@ -819,6 +830,7 @@ impl<'a> Binder<'a> {
                     t1: 0.0,
                     blend: 0.6,
                     lean: lean - base,
+                    twist: 0.0,
                     hips_drop,
                     touches: None,
                 }))

@@ -4,7 +4,7 @@
 use super::manifest::write_manifest;
 use super::shard::{ShardWriter, prepare_dir, writer};
 use super::*;
-use crate::synth::catalog::{sample_kind, sample_script};
+use crate::synth::catalog::{sample_kind, sample_script, styled};
 use crate::synth::check::check;
 use crate::synth::features::{FrameFeatures, clip_features};
 use crate::synth::furniture::Split;
@@ -84,7 +84,38 @@ impl Regenerated {
     }
 }
 
-fn make_single(seed: u64, split: Split, index: usize) -> Result<Regenerated, DatasetError> {
+/// Style draws use their own streams (this plus the clip's stream), so a script's own draws
+/// are the same with and without variety.
+const STYLE_STREAM: u64 = 100;
+
+/// The script of one attempt, in a style drawn from its own stream when `variety` is on.
+fn script_of(
+    kind: LayoutKind,
+    split: Split,
+    rng: &mut ChaCha8Rng,
+    variety: Option<(u64, u64, usize, u32)>,
+) -> Script {
+    let script = sample_script(kind, split, rng);
+    match variety {
+        Some((seed, stream, index, a)) => {
+            let mut style_rng = ChaCha8Rng::seed_from_u64(clip_seed(
+                seed,
+                STYLE_STREAM + stream,
+                index as u64,
+                a as u64,
+            ));
+            styled(script, kind, &mut style_rng)
+        }
+        None => script,
+    }
+}
+
+fn make_single(
+    seed: u64,
+    split: Split,
+    index: usize,
+    variety: bool,
+) -> Result<Regenerated, DatasetError> {
     let stream = if split == Split::Train { 1 } else { 2 };
     let mut rejections = Vec::new();
     // The layout kind is fixed per clip (not per attempt), so hard kinds keep their share of
@@ -98,7 +129,8 @@ fn make_single(seed: u64, split: Split, index: usize) -> Result<Regenerated, Dat
     for a in 0..MAX_ATTEMPTS {
         let mut rng = ChaCha8Rng::seed_from_u64(clip_seed(seed, stream, index as u64, a as u64));
         let layout = Layout::sample(kind, split, &mut rng);
-        let script = sample_script(kind, split, &mut rng);
+        let style = variety.then_some((seed, stream, index, a));
+        let script = script_of(kind, split, &mut rng, style);
         match attempt(&script, &layout) {
             Ok((clip, bound, report, scene)) => {
                 let meta = ClipMeta::new(
@@ -130,13 +162,14 @@ fn make_single(seed: u64, split: Split, index: usize) -> Result<Regenerated, Dat
     })
 }
 
-fn make_pair(seed: u64, index: usize) -> Result<[Regenerated; 2], DatasetError> {
+fn make_pair(seed: u64, index: usize, variety: bool) -> Result<[Regenerated; 2], DatasetError> {
     let rule: PairRule = PAIR_RULES[index % PAIR_RULES.len()];
     let mut rejections = Vec::new();
     for a in 0..MAX_ATTEMPTS {
         let mut rng = ChaCha8Rng::seed_from_u64(clip_seed(seed, 3, index as u64, a as u64));
         let (src, dst) = rule.sample(&mut rng);
-        let script = sample_script(src.kind, Split::Test, &mut rng);
+        let style = variety.then_some((seed, 3, index, a));
+        let script = script_of(src.kind, Split::Test, &mut rng, style);
         let s = attempt(&script, &src);
         let t = s.as_ref().ok().map(|_| attempt(&script, &dst));
         match (s, t) {
@@ -199,7 +232,7 @@ pub fn regenerate_test(
     while frames < target && out.len() < max_clips {
         let made: Vec<Result<Regenerated, DatasetError>> = (index..index + batch)
             .into_par_iter()
-            .map(|i| make_single(seed, Split::Test, i))
+            .map(|i| make_single(seed, Split::Test, i, false))
             .collect();
         index += batch;
         for m in made {
@@ -228,9 +261,20 @@ pub fn regenerate_pairs(
     paired: usize,
     max_pairs: Option<usize>,
 ) -> Result<Vec<[Regenerated; 2]>, DatasetError> {
-    let n = paired.min(max_pairs.unwrap_or(usize::MAX));
-    let made: Vec<Result<[Regenerated; 2], DatasetError>> =
-        (0..n).into_par_iter().map(|i| make_pair(seed, i)).collect();
+    pairs(seed, paired.min(max_pairs.unwrap_or(usize::MAX)), false)
+}
+
+/// The paired split that `synth --variety` writes for `seed` and `paired` (the same layouts
+/// and scripts as [`regenerate_pairs`], performed in drawn styles).
+pub fn varied_pairs(seed: u64, paired: usize) -> Result<Vec<[Regenerated; 2]>, DatasetError> {
+    pairs(seed, paired, true)
+}
+
+fn pairs(seed: u64, n: usize, variety: bool) -> Result<Vec<[Regenerated; 2]>, DatasetError> {
+    let made: Vec<Result<[Regenerated; 2], DatasetError>> = (0..n)
+        .into_par_iter()
+        .map(|i| make_pair(seed, i, variety))
+        .collect();
     let (mut out, mut frames) = (Vec::new(), 0usize);
     for m in made {
         match m {
@@ -297,7 +341,7 @@ pub fn generate(
         while sum.frames < target {
             let made: Vec<Result<Made, DatasetError>> = (index..index + batch)
                 .into_par_iter()
-                .map(|i| make_single(cfg.seed, split, i).map(Regenerated::into_made))
+                .map(|i| make_single(cfg.seed, split, i, cfg.variety).map(Regenerated::into_made))
                 .collect();
             index += batch;
             for m in made {
@@ -332,7 +376,7 @@ pub fn generate(
         let mut sum = SplitSummary::default();
         let made: Vec<Result<[Made; 2], DatasetError>> = (0..cfg.paired)
             .into_par_iter()
-            .map(|i| make_pair(cfg.seed, i).map(|p| p.map(Regenerated::into_made)))
+            .map(|i| make_pair(cfg.seed, i, cfg.variety).map(|p| p.map(Regenerated::into_made)))
             .collect();
         for m in made {
             match m {

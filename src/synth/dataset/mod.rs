@@ -13,7 +13,9 @@ mod generate;
 mod manifest;
 mod shard;
 
-pub use generate::{Progress, Regenerated, generate, regenerate_pairs, regenerate_test};
+pub use generate::{
+    Progress, Regenerated, generate, regenerate_pairs, regenerate_test, varied_pairs,
+};
 
 use super::check::ClipReport;
 use super::furniture::{Layout, LayoutKind};
@@ -44,6 +46,9 @@ pub struct DatasetConfig {
     pub shard_frames: usize,
     /// Overwrite an existing, non-empty output directory.
     pub force: bool,
+    /// Perform every script in a drawn style (docs/DATA.md "Variety"); off, the clips are the
+    /// script average, as the shipped models were trained on.
+    pub variety: bool,
 }
 
 #[derive(Debug, thiserror::Error)]

@@ -15,6 +15,7 @@ fn tiny(out: &Path, seed: u64) -> DatasetConfig {
         seed,
         shard_frames: 300,
         force: false,
+        variety: false,
     }
 }
 

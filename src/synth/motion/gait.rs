@@ -5,6 +5,7 @@
 use super::body::FootTarget;
 use super::curve::{angle_delta, progress, smoothstep};
 use super::plan::{Plan, RootState};
+use crate::synth::style::GaitStyle;
 use glam::{Quat, Vec3};
 
 #[derive(Clone, Copy, Debug)]
@@ -41,6 +42,7 @@ pub struct GaitFrame {
 #[derive(Clone, Debug)]
 pub struct Gait {
     scale: f32,
+    style: GaitStyle,
     feet: [FootState; 2],
     /// Gait cycles elapsed (unwrapped); the fraction is the position in the cycle.
     phase: f32,
@@ -62,10 +64,11 @@ const ROLL_SHARE: f32 = 0.25;
 const SWING_SHARE: f32 = 0.42;
 
 impl Gait {
-    pub fn new(height: f32, root: &RootState) -> Gait {
+    pub fn new(height: f32, root: &RootState, style: GaitStyle) -> Gait {
         let scale = height / 1.8;
         let mut g = Gait {
             scale,
+            style,
             feet: [FootState::Planted {
                 ankle: Vec3::ZERO,
                 yaw: 0.0,
@@ -84,7 +87,7 @@ impl Gait {
 
     /// Steps per second at a pelvis speed.
     fn cadence(&self, speed: f32) -> f32 {
-        1.7 + 0.45 * (speed / 1.3).min(1.0)
+        (1.7 + 0.45 * (speed / 1.3).min(1.0)) * self.style.cadence
     }
 
     /// Where a foot stands relative to the pelvis, `ahead` metres forward.
@@ -179,7 +182,7 @@ impl Gait {
             * moving
             * (0.5 + 0.5 * (4.0 * std::f32::consts::PI * self.phase.fract()).cos());
         let left_leg_fwd = (std::f32::consts::TAU * (self.phase.fract() - 0.4)).cos();
-        let amp = 0.12 * self.scale * moving;
+        let amp = 0.12 * self.scale * moving * self.style.arm_swing;
         frame.arm_swing = [-left_leg_fwd * amp, left_leg_fwd * amp];
         frame
     }

@@ -37,7 +37,7 @@ pub fn perform(plan: &Plan) -> Clip {
     let skeleton = Skeleton::new(plan.height);
     let n = plan.frame_count();
     let dt = 1.0 / plan.fps;
-    let mut gait = Gait::new(plan.height, &plan.root_at(0.0));
+    let mut gait = Gait::new(plan.height, &plan.root_at(0.0), plan.gait);
     let mut scratch = GlobalPose::default();
     let mut clip = Clip {
         fps: plan.fps,
@@ -50,7 +50,7 @@ pub fn perform(plan: &Plan) -> Clip {
         let t = i as f32 * dt;
         let root = plan.root_at(t);
         let g = gait.update(t, dt, plan, &root);
-        let (extra_lean, hips_drop, back) = plan.lean_at(t);
+        let extra = plan.lean_at(t);
         let mut hands = [HandTarget::NONE; 2];
         let mut intended = [None; EFFECTOR_COUNT];
         for (side, effector) in [(0, Effector::LeftHand), (1, Effector::RightHand)] {
@@ -72,13 +72,13 @@ pub fn perform(plan: &Plan) -> Clip {
             }
         }
         let mut hips = root.hips;
-        hips.y += g.bob - hips_drop * (1.0 - root.seated);
+        hips.y += g.bob - extra.hips_drop * (1.0 - root.seated);
         let targets = BodyTargets {
             hips,
             yaw: root.yaw,
             pelvis_pitch: root.pelvis_pitch,
-            lean: root.lean + extra_lean,
-            twist: 0.0,
+            lean: root.lean + extra.lean,
+            twist: extra.twist,
             feet,
             hands,
             arm_swing: g.arm_swing,
@@ -89,7 +89,7 @@ pub fn perform(plan: &Plan) -> Clip {
         if root.seated > 0.5 {
             intended[Effector::Base.index()] = plan.seat_label;
         }
-        if let Some((w, label)) = back
+        if let Some((w, label)) = extra.touch
             && w > 0.9
         {
             intended[Effector::Spine.index()] = Some(label);

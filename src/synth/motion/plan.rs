@@ -3,6 +3,7 @@
 
 use super::curve::{GroundPath, angle_delta, progress, smoothstep, window};
 use crate::scene::Label;
+use crate::synth::style::GaitStyle;
 use glam::{Vec2, Vec3};
 
 /// What the pelvis does over one time span. Segments are contiguous and in order.
@@ -107,14 +108,15 @@ pub struct HandGoal {
     pub touches: Option<Label>,
 }
 
-/// An extra trunk lean (radians, positive forward) and knee bend (hips lowered, metres; on
-/// foot only) over [t0, t1].
+/// An extra trunk lean (radians, positive forward), trunk twist (radians, positive toward the
+/// body's left) and knee bend (hips lowered, metres; on foot only) over [t0, t1].
 #[derive(Clone, Debug, PartialEq)]
 pub struct LeanGoal {
     pub t0: f32,
     pub t1: f32,
     pub blend: f32,
     pub lean: f32,
+    pub twist: f32,
     pub hips_drop: f32,
     /// What the back touches while held (`Some(Chair)` for leaning on a backrest).
     pub touches: Option<Label>,
@@ -143,6 +145,18 @@ pub struct Plan {
     pub gaze: Vec<GazeGoal>,
     /// Label of the seat used by Sit segments (chair, bed).
     pub seat_label: Option<Label>,
+    /// How the walk differs from the average.
+    pub gait: GaitStyle,
+}
+
+/// Lean goals summed at one instant (`Plan::lean_at`).
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct LeanState {
+    pub lean: f32,
+    pub twist: f32,
+    pub hips_drop: f32,
+    /// The label the back touches and the weight of that goal, if one is held.
+    pub touch: Option<(f32, Label)>,
 }
 
 /// The pelvis state at one instant.
@@ -201,7 +215,7 @@ impl Plan {
                 let (s, v) = walk_arc(t - t0, t1 - t0, *ramp, path.length());
                 let (p, tan) = path.at(s);
                 let mut st = on_foot(p, tan.x.atan2(tan.y), v, true, "walk");
-                st.lean = 0.05 * (v / 1.2).min(1.0);
+                st.lean = (WALK_LEAN + self.gait.lean) * (v / 1.2).min(1.0);
                 st
             }
             RootSegment::Turn {
@@ -261,22 +275,22 @@ impl Plan {
         goal_at(&self.feet[side], t)
     }
 
-    /// Extra lean and hips drop at t, and the label the back touches if a lean goal is held.
-    pub fn lean_at(&self, t: f32) -> (f32, f32, Option<(f32, Label)>) {
-        let mut lean = 0.0;
-        let mut drop = 0.0;
-        let mut touch = None;
+    /// Extra lean, twist and hips drop at t, and the label the back touches if a lean goal is
+    /// held.
+    pub fn lean_at(&self, t: f32) -> LeanState {
+        let mut s = LeanState::default();
         for g in &self.lean {
             if t >= g.t0 && t <= g.t1 {
                 let w = window(t, g.t0, g.t1, g.blend);
-                lean += w * g.lean;
-                drop += w * g.hips_drop;
+                s.lean += w * g.lean;
+                s.twist += w * g.twist;
+                s.hips_drop += w * g.hips_drop;
                 if let Some(l) = g.touches {
-                    touch = Some((w, l));
+                    s.touch = Some((w, l));
                 }
             }
         }
-        (lean, drop, touch)
+        s
     }
 
     /// Gaze target at t with its blend weight: goals fade in and out over 0.5 s, and
@@ -294,6 +308,9 @@ impl Plan {
         (total > 1e-6).then(|| (sum / total, weight))
     }
 }
+
+/// Forward trunk lean at full walking speed, radians.
+const WALK_LEAN: f32 = 0.05;
 
 /// Layered goals at t: a later goal blends over the earlier ones.
 fn goal_at(goals: &[HandGoal], t: f32) -> (Vec3, f32, Option<Label>) {

@@ -114,6 +114,7 @@ pub(crate) fn sit_plan(height: f32, seat_h: f32) -> Plan {
         lean: vec![],
         gaze: vec![],
         seat_label: Some(Label::Chair),
+        gait: Default::default(),
     }
 }
 

@@ -91,3 +91,45 @@ pub const SEATED_PELVIS_PITCH: f32 = -0.08;
 pub const DESK_SEAT_FRONT: f32 = 0.1;
 pub const DESK_SEAT_MAX: f32 = 0.12;
 pub const SEAT_BACK: f32 = 0.02;
+
+/// Wrist and foot spots of the performance styles (docs/DATA.md "Variety"), for a 1.8 m body:
+/// (sideways, up, forward) from the hips, the sideways part mirrored per side. Chosen on the
+/// canonical skeleton by eye on the contact sheet (docs/synth-variety.png) and so that the
+/// elbow lands within a few centimetres of the knee for `elbows_on_knees`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct StylePoses {
+    /// Hands clasped on the lap (the wrists almost touch).
+    pub clasped: Vec3,
+    /// Leaning forward: the hands slide along the thighs toward the knees.
+    pub forward: Vec3,
+    /// Elbows on the knees: the wrists in front of the knees, together.
+    pub elbows_on_knees: Vec3,
+    /// Holding something in front of the chest.
+    pub holding: Vec3,
+    /// A hand on the seat beside the hip: (sideways, forward) from the hips.
+    pub seat_hand: Vec2,
+    /// The crossing ankle: sideways past the body's middle (toward the other leg), up off the
+    /// floor, and forward of the other foot.
+    pub crossed_ankle: Vec3,
+    /// Tucked feet: the ankles are tried from this far forward of the hips on, in steps of
+    /// `floor_foot_step`, and tucked only if at least `tuck_min` behind the floor spot.
+    pub tuck_start: f32,
+    pub tuck_min: f32,
+    /// Turned: the eyes go to a point this far away and up from the hips, and turn this many
+    /// times as far as the trunk.
+    pub turned_gaze: Vec2,
+    pub turned_gaze_gain: f32,
+}
+
+pub const STYLE_POSES: StylePoses = StylePoses {
+    clasped: Vec3::new(0.035, 0.12, 0.30),
+    forward: Vec3::new(0.12, 0.10, 0.40),
+    elbows_on_knees: Vec3::new(0.05, 0.14, 0.58),
+    holding: Vec3::new(0.06, 0.40, 0.32),
+    seat_hand: Vec2::new(0.20, 0.0),
+    crossed_ankle: Vec3::new(0.03, 0.20, 0.05),
+    tuck_start: 0.08,
+    tuck_min: 0.12,
+    turned_gaze: Vec2::new(1.5, 0.55),
+    turned_gaze_gain: 1.8,
+};
