@@ -60,6 +60,15 @@ pub struct Args {
     /// are relative to the current directory.
     #[arg(long, default_value = "assets/real/clips.json")]
     pub real: PathBuf,
+    /// Varied pairs to evaluate (docs/DATA.md "Variety"): the paired set's layouts and scripts
+    /// of --seed performed in drawn styles, retargeted with the faithful method; 0 leaves the
+    /// section out.
+    #[arg(long, default_value_t = crate::eval::varied::VARIED_PAIRS)]
+    pub varied: usize,
+    /// Run only the varied section and print it (results and distributions) to stdout; writes
+    /// nothing.
+    #[arg(long)]
+    pub varied_only: bool,
     /// Run only the faithful row and the references (quick development runs).
     #[arg(long)]
     pub faithful_only: bool,
@@ -154,6 +163,12 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     let backend = Backend::parse(&a.backend, a.ort_dylib.clone(), 1)?;
     let ours = super::models::resolve(a.models.as_deref())?;
     let t = std::time::Instant::now();
+    if a.varied_only {
+        let v = varied_section(&a, &ours, &backend)?
+            .context("--varied-only needs --varied > 0 and the shipped models")?;
+        print!("{}\n{}", v.results_markdown(), v.distributions_markdown());
+        return Ok(());
+    }
     let test: Vec<EvalClip> = regenerate_test(a.seed, a.test_minutes, a.max_clips)?
         .into_iter()
         .map(EvalClip::new)
@@ -266,6 +281,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
     }
 
     let (real_rows, real_files) = real_clips(&a, &ours, &dir_of(&a.out))?;
+    let varied = varied_section(&a, &ours, &backend)?;
 
     // Renders: the faithful method when it ran, else Ours, else the copy-source reference.
     let (render_name, render_outs) = match (faithful_outs, render_outs) {
@@ -322,6 +338,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         truth_paired: Some(truth_paired),
         renders,
         real: real_rows,
+        varied,
     };
     let json = serde_json::json!({
         "seed": a.seed,
@@ -337,6 +354,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         "copy_source": {"test": rep.copy_source.test, "paired": rep.copy_source.paired},
         "ground_truth_paired": rep.truth_paired,
         "real": rep.real,
+        "varied": rep.varied,
     });
     // Everything is computed before anything is written.
     for (path, png) in &files {
@@ -445,6 +463,37 @@ fn real_clips(
         }
     }
     Ok((rows, files))
+}
+
+/// The varied section with the faithful method (`None` with `--varied 0` or no models).
+fn varied_section(
+    a: &Args,
+    models: &Path,
+    backend: &Backend,
+) -> anyhow::Result<Option<crate::eval::varied::VariedReport>> {
+    if a.varied == 0 {
+        return Ok(None);
+    }
+    let r = match model_retargeter(models, "ours", backend, !a.no_foot_lock, Method::Faithful) {
+        Ok(r) => r,
+        Err(note) => {
+            eprintln!("varied: {note}");
+            return Ok(None);
+        }
+    };
+    let t = std::time::Instant::now();
+    let v = crate::eval::varied::run(a.seed, a.varied, r.as_ref(), Method::Faithful.name())?;
+    if let Some(all) = v.rows.last() {
+        eprintln!(
+            "varied: {} pairs, identity {:.2} cm, lean change {:.1}° on own scene, {:.1}° on targets ({:.0} s)",
+            all.pairs,
+            all.identity_cm.value(),
+            all.identity.lean_deg.value(),
+            all.paired.lean_deg.value(),
+            t.elapsed().as_secs_f32()
+        );
+    }
+    Ok(Some(v))
 }
 
 /// The paired ground truth as a retargeter (its own contacts expected).

@@ -42,6 +42,9 @@ pub struct Args {
     /// Also write a contact sheet PNG (one row per layout kind) here.
     #[arg(long)]
     pub sheet: Option<PathBuf>,
+    /// Also write a PNG of the performance styles (one row per style) here.
+    #[arg(long)]
+    pub style_sheet: Option<PathBuf>,
     /// Also write a PNG of paired execution (source | target per adaptation rule) here.
     #[arg(long)]
     pub pair_sheet: Option<PathBuf>,
@@ -131,6 +134,11 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         .with_context(|| format!("{}/summary.json", a.out.display()))?;
     if let Some(path) = a.sheet {
         let png = crate::synth::preview::catalog_sheet(a.seed, 4, 170)?;
+        std::fs::write(&path, png).with_context(|| path.display().to_string())?;
+        println!("wrote {}", path.display());
+    }
+    if let Some(path) = a.style_sheet {
+        let png = crate::synth::preview::style_sheet(a.seed, 170)?;
         std::fs::write(&path, png).with_context(|| path.display().to_string())?;
         println!("wrote {}", path.display());
     }

@@ -13,6 +13,7 @@ pub mod fidelity;
 pub mod metrics;
 pub mod real;
 pub mod report;
+pub mod varied;
 
 use crate::scene::Scene;
 use crate::sensing::contact::ContactLabels;

@@ -100,6 +100,8 @@ pub struct Report {
     pub renders: Vec<(String, String)>,
     /// Real motion-capture clips (`eval --real`).
     pub real: Vec<super::real::RealRow>,
+    /// Varied performances (`eval --varied`); `None` leaves the section out.
+    pub varied: Option<super::varied::VariedReport>,
 }
 
 fn f4(x: f64) -> String {
@@ -269,6 +271,15 @@ impl Report {
 
         self.fidelity_tables(&mut s);
         self.real_table(&mut s);
+        if let Some(v) = &self.varied {
+            let _ = writeln!(s, "## Varied performances\n");
+            let _ = writeln!(
+                s,
+                "Performances unlike the script average (docs/DATA.md \"Variety\",                  `src/eval/varied.rs`), each retargeted onto its own scene (identity) and onto its                  pair's target layout. The ground-truth columns say how much the target furniture                  itself changes the posture.\n\n{}\n**Source distributions**\n\n{}",
+                v.results_markdown(),
+                v.distributions_markdown()
+            );
+        }
         if !self.renders.is_empty() {
             let _ = writeln!(s, "## Renders\n");
             let _ = writeln!(
@@ -574,6 +585,7 @@ mod tests {
             truth_paired: None,
             renders: vec![("eval/pair-00.png".into(), "desk_to_board".into())],
             real: Vec::new(),
+            varied: None,
         };
         let md = r.markdown();
         for needle in [

@@ -112,7 +112,7 @@ pub const STYLE_REST: (f32, f32) = (2.5, 4.5);
 /// `script` performed in a style drawn from `rng` (docs/DATA.md "Variety"): seated styles where
 /// the layout has a seat, the walk at the style's speed, and a rest step for the style to show
 /// in when the script has none. Draws only from `rng`, so the script's own draws are unchanged.
-pub fn styled(mut script: Script, kind: LayoutKind, rng: &mut impl Rng) -> Script {
+pub fn styled(script: Script, kind: LayoutKind, rng: &mut impl Rng) -> Script {
     let seated = matches!(
         kind,
         LayoutKind::Chair
@@ -122,11 +122,16 @@ pub fn styled(mut script: Script, kind: LayoutKind, rng: &mut impl Rng) -> Scrip
             | LayoutKind::Sofa
     );
     let style = sample_style(seated, rng);
+    let rest = rng.random_range(STYLE_REST.0..STYLE_REST.1);
+    with_style(script, style, rest)
+}
+
+/// `script` in `style`, with a rest step of `rest` seconds appended when it has none.
+pub fn with_style(mut script: Script, style: Style, rest: f32) -> Script {
     if let Some(v) = style.gait.speed {
         script.walk_in = walk_time(script.approach.distance, v);
         script.walk_out = walk_time(script.exit.distance, v);
     }
-    let rest = rng.random_range(STYLE_REST.0..STYLE_REST.1);
     if !script.steps.iter().any(|s| s.activity == Activity::Rest) {
         script.steps.push(Step {
             activity: Activity::Rest,

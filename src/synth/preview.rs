@@ -137,3 +137,49 @@ pub fn pairs_sheet(seed: u64, size: u32) -> Result<Vec<u8>, RenderError> {
     }
     sheet_png(&rows, 4)
 }
+
+/// Performance styles at a glance (docs/DATA.md "Variety"): one row per style on a chair (test
+/// shapes), three frames: early and late in its rest step, and walking away.
+pub fn style_sheet(seed: u64, size: u32) -> Result<Vec<u8>, RenderError> {
+    use crate::synth::catalog::{sample_script, with_style};
+    use crate::synth::check::check;
+    use crate::synth::furniture::{Layout, LayoutKind, Split};
+    use crate::synth::motion::perform::perform;
+    use crate::synth::script::{Activity, bind};
+    use crate::synth::style::{StyleKind, style_of};
+    use rand::SeedableRng;
+    let mut rows = Vec::new();
+    for (k, kind) in StyleKind::VARIED.into_iter().enumerate() {
+        for attempt in 0..40u64 {
+            let mut rng =
+                rand_chacha::ChaCha8Rng::seed_from_u64(seed * 1000 + k as u64 * 50 + attempt);
+            let layout = Layout::sample(LayoutKind::Chair, Split::Test, &mut rng);
+            let Ok(scene) = layout.scene() else { continue };
+            let script = sample_script(LayoutKind::Chair, Split::Test, &mut rng);
+            let script = with_style(script, style_of(kind, &mut rng), 3.5);
+            let Ok(b) = bind(&script, &layout, &scene) else {
+                continue;
+            };
+            let clip = perform(&b.plan);
+            if !check(&clip, &scene).0.failures().is_empty() {
+                continue;
+            }
+            let Some(i) = b.activities.iter().position(|&a| a == Activity::Rest) else {
+                continue;
+            };
+            let t0 = script.walk_in
+                + script.turn
+                + script.transition
+                + script.steps[..i].iter().map(|s| s.duration).sum::<f32>();
+            let t1 = t0 + script.steps[i].duration;
+            let walk = script.duration() - 0.5 * script.walk_out;
+            let frames: Vec<usize> = [t0 + 0.35 * (t1 - t0), t0 + 0.75 * (t1 - t0), walk]
+                .iter()
+                .map(|t| (t * 30.0) as usize)
+                .collect();
+            rows.push(clip_cells(&clip, &scene, &frames, size, kind.name())?);
+            break;
+        }
+    }
+    sheet_png(&rows, 3)
+}

@@ -140,6 +140,11 @@ pub fn sample_style(seated: bool, rng: &mut impl Rng) -> Style {
         .filter(|k| seated || !k.seated_only())
         .collect();
     let kind = kinds[rng.random_range(0..kinds.len())];
+    style_of(kind, rng)
+}
+
+/// Draw the parameters of a style of `kind`, and a walk.
+pub fn style_of(kind: StyleKind, rng: &mut impl Rng) -> Style {
     let mut range = |(lo, hi): (f32, f32)| rng.random_range(lo..hi);
     let lean = match kind {
         StyleKind::Slouched => range(SLOUCH_LEAN),
