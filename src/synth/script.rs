@@ -796,6 +796,7 @@ impl<'a> Binder<'a> {
                 blend: 0.7,
                 lean: lean - r.base_lean,
                 twist: 0.0,
+                elbows_down: 0.0,
                 hips_drop: 0.0,
                 touches: Some(back.label),
             }),
@@ -831,6 +832,7 @@ impl<'a> Binder<'a> {
                     blend: 0.6,
                     lean: lean - base,
                     twist: 0.0,
+                    elbows_down: 0.0,
                     hips_drop,
                     touches: None,
                 }))
@@ -982,6 +984,7 @@ fn clear_to_stand(scene: &Scene, skel: &Skeleton, at: Vec2, yaws: &[f32], stride
                 hands: [HandTarget::NONE; 2],
                 arm_swing: [0.0; 2],
                 look_at: None,
+                elbows_down: 0.0,
             };
             let g = skel.forward(&body::solve(skel, &t, &mut GlobalPose::default()));
             CONTACT_SENSORS.iter().all(|c| {
@@ -1038,6 +1041,7 @@ impl Reach<'_> {
             hands,
             arm_swing: [0.0; 2],
             look_at: None,
+            elbows_down: 0.0,
         };
         let mut scratch = GlobalPose::default();
         self.skel.forward(&body::solve(self.skel, &t, &mut scratch))

@@ -124,7 +124,7 @@ impl Style {
 /// kind passes `synth::check` in most attempts (docs/DATA.md "Variety").
 pub const SLOUCH_LEAN: (f32, f32) = (-0.30, -0.15);
 pub const FORWARD_LEAN: (f32, f32) = (0.25, 0.45);
-pub const ELBOWS_LEAN: (f32, f32) = (0.70, 0.85);
+pub const ELBOWS_LEAN: (f32, f32) = (0.95, 1.1);
 pub const TURN: (f32, f32) = (0.35, 0.65);
 /// Walking speed: a stroll to a brisk walk (the scripts' own range is 0.9–1.35 m/s).
 pub const WALK_SPEED: (f32, f32) = (0.6, 1.7);
@@ -171,3 +171,17 @@ pub fn style_of(kind: StyleKind, rng: &mut impl Rng) -> Style {
         gait,
     }
 }
+
+/// Signed trunk lean of a pose, degrees: the angle of Neck − Hips from vertical, negative when
+/// the neck is behind the hips along the root's facing (slouched back).
+pub fn signed_lean(g: &crate::skeleton::GlobalPose) -> f32 {
+    use crate::skeleton::Joint;
+    let d = g.position(Joint::Neck) - g.position(Joint::Hips);
+    let fwd = crate::sensing::root::Root::from_pose(g).dir_to_world(glam::Vec3::Z);
+    let ahead = d.dot(fwd);
+    let up = d.y;
+    ahead.atan2(up).to_degrees()
+}
+
+#[cfg(test)]
+mod tests;

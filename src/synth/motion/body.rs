@@ -53,10 +53,17 @@ pub struct BodyTargets {
     pub arm_swing: [f32; 2],
     /// A point the head turns toward, and how much (0..1: blends gaze in and out smoothly).
     pub look_at: Option<(Vec3, f32)>,
+    /// How far (0..1) the elbows drop down and in instead of bending out and back: 1 rests
+    /// them on the knees when leaning far forward.
+    pub elbows_down: f32,
 }
 
 /// Share of the trunk lean (beyond the base pelvis tilt) taken by the pelvis.
 const PELVIS_SHARE: f32 = 0.6;
+
+/// Dropped elbows lean inward by this much against straight down (over the knees, which are
+/// closer together than the shoulders).
+const ELBOW_DROP_IN: f32 = 0.3;
 
 /// Largest toe-down roll of a foot behind the body, radians.
 const MAX_HEEL_OFF: f32 = 0.6;
@@ -197,8 +204,12 @@ pub fn solve(skel: &Skeleton, t: &BodyTargets, scratch: &mut GlobalPose) -> Pose
         let l2 = skel.offsets[wrist.index()].length();
         let trunk = scratch.rotations[Joint::Spine2.index()];
         let out = trunk * if side == 0 { Vec3::X } else { Vec3::NEG_X };
-        // Elbows bend out, back and down.
-        let pole = (out * 0.45 - trunk * Vec3::Z * 0.55 - up * 0.7).normalize();
+        // Elbows bend out, back and down (or, dropped, down and a little in).
+        let mut pole = (out * 0.45 - trunk * Vec3::Z * 0.55 - up * 0.7).normalize();
+        if t.elbows_down > 0.0 {
+            let down = (-up - out * ELBOW_DROP_IN).normalize();
+            pole = pole.lerp(down, t.elbows_down.min(1.0)).normalize_or(down);
+        }
         // A hanging arm: wrist below the shoulder, slightly out and forward, plus swing.
         let fwd_t = trunk * Vec3::Z;
         let idle = s + out * (0.04 * skel.height / 1.8) - up * ((l1 + l2) * 0.95)
@@ -249,6 +260,7 @@ mod tests {
             hands: [HandTarget::NONE; 2],
             arm_swing: [0.0; 2],
             look_at: None,
+            elbows_down: 0.0,
         }
     }
 

@@ -83,6 +83,7 @@ pub fn perform(plan: &Plan) -> Clip {
             hands,
             arm_swing: g.arm_swing,
             look_at: plan.gaze_at(t),
+            elbows_down: extra.elbows_down,
         };
         clip.poses
             .push(body::solve(&skeleton, &targets, &mut scratch));

@@ -117,6 +117,8 @@ pub struct LeanGoal {
     pub blend: f32,
     pub lean: f32,
     pub twist: f32,
+    /// Elbows dropped onto the knees (`BodyTargets::elbows_down`).
+    pub elbows_down: f32,
     pub hips_drop: f32,
     /// What the back touches while held (`Some(Chair)` for leaning on a backrest).
     pub touches: Option<Label>,
@@ -154,6 +156,7 @@ pub struct Plan {
 pub struct LeanState {
     pub lean: f32,
     pub twist: f32,
+    pub elbows_down: f32,
     pub hips_drop: f32,
     /// The label the back touches and the weight of that goal, if one is held.
     pub touch: Option<(f32, Label)>,
@@ -284,6 +287,7 @@ impl Plan {
                 let w = window(t, g.t0, g.t1, g.blend);
                 s.lean += w * g.lean;
                 s.twist += w * g.twist;
+                s.elbows_down += w * g.elbows_down;
                 s.hips_drop += w * g.hips_drop;
                 if let Some(l) = g.touches {
                     s.touch = Some((w, l));

@@ -106,7 +106,8 @@ pub struct StylePoses {
     pub elbows_on_knees: Vec3,
     /// Holding something in front of the chest.
     pub holding: Vec3,
-    /// A hand on the seat beside the hip: (sideways, forward) from the hips.
+    /// A hand on the seat beside the hip: (sideways, forward) from the hips; tried inward in
+    /// 1.5 cm steps (narrow seats).
     pub seat_hand: Vec2,
     /// The crossing ankle: sideways past the body's middle (toward the other leg), up off the
     /// floor, and forward of the other foot.
@@ -124,9 +125,9 @@ pub struct StylePoses {
 pub const STYLE_POSES: StylePoses = StylePoses {
     clasped: Vec3::new(0.035, 0.12, 0.30),
     forward: Vec3::new(0.12, 0.10, 0.40),
-    elbows_on_knees: Vec3::new(0.05, 0.14, 0.58),
+    elbows_on_knees: Vec3::new(0.06, 0.08, 0.66),
     holding: Vec3::new(0.06, 0.40, 0.32),
-    seat_hand: Vec2::new(0.20, 0.0),
+    seat_hand: Vec2::new(0.21, -0.02),
     crossed_ankle: Vec3::new(0.03, 0.20, 0.05),
     tuck_start: 0.08,
     tuck_min: 0.12,

@@ -14,6 +14,7 @@ impl Binder<'_> {
     /// Layer the style over one rest step spanning `(t0, t1)`.
     pub(super) fn style_goals(&self, plan: &mut Plan, at: &Spots, span: (f32, f32)) {
         let style = self.script.style;
+        let elbows_down = f32::from(u8::from(style.kind == StyleKind::ElbowsOnKnees));
         if style.lean != 0.0 || style.turn != 0.0 {
             plan.lean.push(LeanGoal {
                 t0: span.0,
@@ -21,6 +22,7 @@ impl Binder<'_> {
                 blend: STYLE_BLEND,
                 lean: self.style_lean(at),
                 twist: style.turn,
+                elbows_down,
                 hips_drop: 0.0,
                 touches: None,
             });
@@ -84,16 +86,23 @@ impl Binder<'_> {
                 one
             }
             StyleKind::Asymmetric => {
-                let seat = self.seat.map(|s| s.label);
-                let p = mirrored(Vec3::new(SP.seat_hand.x, 0.0, SP.seat_hand.y), style.side);
-                one[style.side] = seat
-                    .and_then(|l| surface_point(self.scene, p.x, p.z, l).map(|q| (q, l)))
-                    .filter(|(q, _)| (q.y - hips.y).abs() < 0.15)
-                    .map(|(q, l)| (q + Vec3::Y * wrist_rest(self.h), Some(l)));
+                one[style.side] = self.seat_hand(hips, style.side);
                 one
             }
             _ => one,
         }
+    }
+
+    /// A wrist resting on the seat (or an armrest) beside the hip: the outermost spot from
+    /// `seat_hand` inward where a ray finds the seat near the hips' height.
+    fn seat_hand(&self, hips: Vec3, side: usize) -> Option<(Vec3, Option<Label>)> {
+        let (s, label) = (self.s, self.seat?.label);
+        (0..5).find_map(|k| {
+            let x = hips.x + side_sign(side) * (SP.seat_hand.x - 0.015 * k as f32) * s;
+            surface_point(self.scene, x, hips.z + SP.seat_hand.y * s, label)
+                .filter(|q| (q.y - hips.y).abs() < 0.2 * s)
+                .map(|q| (q + Vec3::Y * wrist_rest(self.h), Some(label)))
+        })
     }
 
     /// Ankle spots of the style while seated, per foot, with what the foot touches.
