@@ -11,6 +11,8 @@ use super::metrics::Ratio;
 use super::{EvalClip, EvalPair, Job, Retargeter, posture_change};
 use crate::skeleton::{GlobalPose, Joint};
 use crate::synth::dataset::{regenerate_pairs, varied_pairs};
+use crate::synth::script::Activity;
+use crate::synth::style::signed_lean;
 use rayon::prelude::*;
 use serde::Serialize;
 use std::collections::BTreeMap;
@@ -105,14 +107,16 @@ fn add(row: &mut StyleRow, p: &EvalPair, own: &[GlobalPose], other: &[GlobalPose
     row.root_key_cm += fidelity::root_frame_key_error(&other[..n], &p.target.global[..n]);
 }
 
-/// The source clips' distributions per style: trunk lean and hand heights while seated (per
-/// clip medians, `fidelity::Posture`), and the walking speed.
+/// The source clips' distributions per style: signed trunk lean and hand heights while seated
+/// at rest (per clip medians over the seated frames of its rest steps, where the style shows),
+/// and the walking speed.
 #[derive(Clone, Debug, Default, Serialize)]
 pub struct Distribution {
     pub style: String,
     pub clips: usize,
     pub seated: usize,
-    /// Min, median, max over clips of the seated trunk lean, degrees.
+    /// Min, median, max over clips of the signed trunk lean at rest, degrees (negative: back,
+    /// `synth::style::signed_lean`).
     pub lean_deg: [f32; 3],
     /// Min, median, max over clips and hands of the hand height above the hips, cm.
     pub hand_height_cm: [f32; 3],
@@ -136,14 +140,21 @@ pub fn distributions(pairs: &[EvalPair], all: &str) -> Vec<Distribution> {
 }
 
 fn distribution(name: &str, clips: &[&EvalClip]) -> Distribution {
-    let postures: Vec<Posture> = clips
-        .iter()
-        .filter_map(|c| {
-            let seated: Vec<bool> = c.contacts.iter().map(fidelity::sits).collect();
-            Posture::of(&c.scene, &c.global, &seated)
-        })
-        .collect();
-    let lean = postures.iter().map(|p| p.lean_deg).collect();
+    let (mut postures, mut lean) = (Vec::new(), Vec::new());
+    for c in clips {
+        let at_rest = seated_at_rest(c);
+        if let Some(p) = Posture::of(&c.scene, &c.global, &at_rest) {
+            postures.push(p);
+        }
+        let signed: Vec<f32> = c
+            .global
+            .iter()
+            .zip(&at_rest)
+            .filter(|(_, r)| **r)
+            .map(|(g, _)| signed_lean(g))
+            .collect();
+        lean.extend(median(signed));
+    }
     let hands = postures
         .iter()
         .flat_map(|p| p.hand_height.map(|h| h * 100.0))
@@ -157,6 +168,26 @@ fn distribution(name: &str, clips: &[&EvalClip]) -> Distribution {
         hand_height_cm: spread(hands),
         walk_speed: spread(speed),
     }
+}
+
+/// Frames where the clip sits during a rest step (the script's timeline: walk in, turn, sit
+/// down, then the steps in order).
+fn seated_at_rest(c: &EvalClip) -> Vec<bool> {
+    let s = &c.meta.script;
+    let mut t = s.walk_in + s.turn + s.transition;
+    let mut rest = Vec::new();
+    for (step, a) in s.steps.iter().zip(&c.meta.activities) {
+        if *a == Activity::Rest {
+            rest.push((t, t + step.duration));
+        }
+        t += step.duration;
+    }
+    (0..c.len())
+        .map(|i| {
+            let t = i as f32 / c.fps;
+            fidelity::sits(&c.contacts[i]) && rest.iter().any(|&(a, b)| t >= a && t <= b)
+        })
+        .collect()
 }
 
 /// Median horizontal hips speed over a clip's walking frames, m/s.
@@ -232,9 +263,9 @@ impl VariedReport {
     /// The distributions table (docs/DATA.md).
     pub fn distributions_markdown(&self) -> String {
         let mut s = String::from(
-            "| Style | Clips (seated) | Trunk lean (°) min / median / max | Hand height above \
-             the hips (cm) min / median / max | Walking speed (m/s) min / median / max \
-             |\n|---|---:|---|---|---|\n",
+            "| Style | Clips (seated at rest) | Trunk lean at rest (°, negative back) min / \
+             median / max | Hand height above the hips at rest (cm) min / median / max | \
+             Walking speed (m/s) min / median / max |\n|---|---:|---|---|---|\n",
         );
         for d in self.varied.iter().chain(&self.default) {
             let f = |v: [f32; 3], p: usize| format!("{:.p$} / {:.p$} / {:.p$}", v[0], v[1], v[2]);
@@ -262,7 +293,11 @@ pub fn run(seed: u64, n: usize, r: &dyn Retargeter, method: &str) -> anyhow::Res
         method: method.to_string(),
         rows: evaluate(&varied, r)?,
         varied: distributions(&varied, "all varied"),
-        default: distributions(&default, "default (no style)"),
+        // Every default clip is `neutral`: only the all row.
+        default: distributions(&default, "default (no style)")
+            .pop()
+            .into_iter()
+            .collect(),
     })
 }
 

@@ -106,7 +106,7 @@ pub struct StylePoses {
     pub elbows_on_knees: Vec3,
     /// Holding something in front of the chest.
     pub holding: Vec3,
-    /// A hand on the seat beside the hip: (sideways, forward) from the hips; tried inward in
+    /// A hand on the seat beside the thigh: (sideways, forward) from the hips; tried inward in
     /// 1.5 cm steps (narrow seats).
     pub seat_hand: Vec2,
     /// The crossing ankle: sideways past the body's middle (toward the other leg), up off the
@@ -116,6 +116,9 @@ pub struct StylePoses {
     /// `floor_foot_step`, and tucked only if at least `tuck_min` behind the floor spot.
     pub tuck_start: f32,
     pub tuck_min: f32,
+    /// Tucked ankles are raised (heels up, the toe spheres still on the floor), so the toes
+    /// clear the floor while the feet move back (no foot sliding).
+    pub tuck_ankle: f32,
     /// Turned: the eyes go to a point this far away and up from the hips, and turn this many
     /// times as far as the trunk.
     pub turned_gaze: Vec2,
@@ -127,10 +130,11 @@ pub const STYLE_POSES: StylePoses = StylePoses {
     forward: Vec3::new(0.12, 0.10, 0.40),
     elbows_on_knees: Vec3::new(0.06, 0.08, 0.66),
     holding: Vec3::new(0.06, 0.40, 0.32),
-    seat_hand: Vec2::new(0.21, -0.02),
+    seat_hand: Vec2::new(0.21, 0.16),
     crossed_ankle: Vec3::new(0.03, 0.20, 0.05),
     tuck_start: 0.08,
     tuck_min: 0.12,
+    tuck_ankle: 0.11,
     turned_gaze: Vec2::new(1.5, 0.55),
     turned_gaze_gain: 1.8,
 };

@@ -15,20 +15,21 @@ impl Binder<'_> {
     pub(super) fn style_goals(&self, plan: &mut Plan, at: &Spots, span: (f32, f32)) {
         let style = self.script.style;
         let elbows_down = f32::from(u8::from(style.kind == StyleKind::ElbowsOnKnees));
-        if style.lean != 0.0 || style.turn != 0.0 {
+        let hips = at.reach.hips;
+        let mut hands = self.style_hands(hips, at);
+        let lean = self.style_lean(at) + self.lean_to_touch(&mut hands, at);
+        if lean != 0.0 || style.turn != 0.0 {
             plan.lean.push(LeanGoal {
                 t0: span.0,
                 t1: span.1,
                 blend: STYLE_BLEND,
-                lean: self.style_lean(at),
+                lean,
                 twist: style.turn,
                 elbows_down,
                 hips_drop: 0.0,
                 touches: None,
             });
         }
-        let hips = at.reach.hips;
-        let hands = self.style_hands(hips, at);
         for (side, h) in hands.into_iter().enumerate() {
             if let Some((p, touches)) = h {
                 plan.hands[side].push(goal(span, p, touches));
@@ -48,6 +49,20 @@ impl Binder<'_> {
                 at: look,
             });
         }
+    }
+
+    /// The lean a hand that touches furniture (on the seat beside the hip) needs to reach it;
+    /// a hand out of reach even leaning is dropped (it stays on the thigh).
+    fn lean_to_touch(&self, hands: &mut [Option<(Vec3, Option<Label>)>; 2], at: &Spots) -> f32 {
+        let mut lean = 0.0f32;
+        for (side, h) in hands.iter_mut().enumerate() {
+            let Some((p, Some(_))) = *h else { continue };
+            match at.reach.lean_to_reach(&[(side, p)], at.lap) {
+                Some((l, _)) => lean = lean.max(l - at.reach.base_lean),
+                None => *h = None,
+            }
+        }
+        lean
     }
 
     /// The style's extra lean; slouching stops where the back meets a backrest.
@@ -143,7 +158,7 @@ impl Binder<'_> {
             .map(|k| {
                 Vec3::new(
                     hip.x,
-                    P.ankle_height * s,
+                    SP.tuck_ankle * s,
                     hips.z + (SP.tuck_start + P.floor_foot_step * k as f32) * s,
                 )
             })
