@@ -120,8 +120,9 @@ impl Style {
 }
 
 /// Ranges the style draws from, radians and m/s. Chosen so the sampled poses span the lean of
-/// seated people (slouched ≈ 5–15° back of upright, elbows on knees ≈ 45–55° forward) and every
-/// kind passes `synth::check` in most attempts (docs/DATA.md "Variety").
+/// seated people (measured at rest on 53 varied pairs, docs/DATA.md "Variety": slouched 6–9°
+/// back of upright, forward 15–24°, elbows on the knees 49–54°) and every kind passes
+/// `synth::check` within the attempt budget.
 pub const SLOUCH_LEAN: (f32, f32) = (-0.30, -0.15);
 pub const FORWARD_LEAN: (f32, f32) = (0.25, 0.45);
 pub const ELBOWS_LEAN: (f32, f32) = (0.95, 1.1);

@@ -95,7 +95,8 @@ pub const SEAT_BACK: f32 = 0.02;
 /// Wrist and foot spots of the performance styles (docs/DATA.md "Variety"), for a 1.8 m body:
 /// (sideways, up, forward) from the hips, the sideways part mirrored per side. Chosen on the
 /// canonical skeleton by eye on the contact sheet (docs/synth-variety.png) and so that the
-/// elbow lands within a few centimetres of the knee for `elbows_on_knees`.
+/// elbow joint lands within 10 cm of the knee joint for `elbows_on_knees` (8 cm measured by
+/// `style::tests`).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct StylePoses {
     /// Hands clasped on the lap (the wrists almost touch).
