@@ -275,7 +275,10 @@ impl Report {
             let _ = writeln!(s, "## Varied performances\n");
             let _ = writeln!(
                 s,
-                "Performances unlike the script average (docs/DATA.md \"Variety\",                  `src/eval/varied.rs`), each retargeted onto its own scene (identity) and onto its                  pair's target layout. The ground-truth columns say how much the target furniture                  itself changes the posture.\n\n{}\n**Source distributions**\n\n{}",
+                "Performances unlike the script average (docs/DATA.md \"Variety\", \
+                 `src/eval/varied.rs`), each retargeted onto its own scene (identity) and onto \
+                 its pair's target layout. The ground-truth columns say how much the target \
+                 furniture itself changes the posture.\n\n{}\n**Source distributions**\n\n{}",
                 v.results_markdown(),
                 v.distributions_markdown()
             );
