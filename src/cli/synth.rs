@@ -31,9 +31,20 @@ pub struct Args {
     /// Worker threads (default: all cores).
     #[arg(long)]
     pub threads: Option<usize>,
+    /// Perform every script in a drawn style: trunk lean from slouched to elbows on the knees,
+    /// crossed or tucked legs, clasped or holding hands, turned to one side, asymmetric arms,
+    /// and varied walking speed, cadence, arm swing and lean (docs/DATA.md "Variety"). Style
+    /// draws come from their own RNG streams: layouts and scripts are those of the same seed
+    /// without it. Off by default: the default dataset is the script average the shipped models
+    /// were trained on.
+    #[arg(long)]
+    pub variety: bool,
     /// Also write a contact sheet PNG (one row per layout kind) here.
     #[arg(long)]
     pub sheet: Option<PathBuf>,
+    /// Also write a PNG of the performance styles (one row per style) here.
+    #[arg(long)]
+    pub style_sheet: Option<PathBuf>,
     /// Also write a PNG of paired execution (source | target per adaptation rule) here.
     #[arg(long)]
     pub pair_sheet: Option<PathBuf>,
@@ -54,6 +65,7 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         seed: a.seed,
         shard_frames: a.shard_frames,
         force: a.force,
+        variety: a.variety,
     };
     let bar = Mutex::new(None::<(String, ProgressBar)>);
     let style = ProgressStyle::with_template(
@@ -122,6 +134,11 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         .with_context(|| format!("{}/summary.json", a.out.display()))?;
     if let Some(path) = a.sheet {
         let png = crate::synth::preview::catalog_sheet(a.seed, 4, 170)?;
+        std::fs::write(&path, png).with_context(|| path.display().to_string())?;
+        println!("wrote {}", path.display());
+    }
+    if let Some(path) = a.style_sheet {
+        let png = crate::synth::preview::style_sheet(a.seed, 170)?;
         std::fs::write(&path, png).with_context(|| path.display().to_string())?;
         println!("wrote {}", path.display());
     }
