@@ -465,8 +465,9 @@ impl Session {
     /// then read the frame's answer with [`Session::answer`]. At 30 FPS every frame is one
     /// tick.
     pub fn push(&mut self, frame: &Pose) -> Result<usize, RetargetError> {
-        let frame = checked(frame, self.clock.frames())?;
-        self.clock.push(&frame, &mut self.ticks);
+        // Checked here, normalised once in `prepare` (as a 30 FPS session always was).
+        checked(frame, self.clock.frames())?;
+        self.clock.push(frame, &mut self.ticks);
         Ok(self.ticks.len())
     }
 
