@@ -222,18 +222,7 @@ async fn parity(frame_time: Option<f64>) {
     // RetargetClip.
     let clip = {
         let r = c
-            .retarget_clip(proto::RetargetClipRequest {
-                start: Some(start.clone()),
-                frames: rig
-                    .frames
-                    .iter()
-                    .enumerate()
-                    .map(|(i, j)| proto::SourceFrame {
-                        index: i as u64,
-                        joints: j.clone(),
-                    })
-                    .collect(),
-            })
+            .retarget_clip(rig.clip_request(start.clone()))
             .await
             .unwrap()
             .into_inner();
@@ -381,17 +370,8 @@ async fn a_sitter_without_a_seat_gets_the_same_warning_on_every_interface() {
         fps: rig.fps,
         ..Default::default()
     };
-    let frames = rig.frames.iter().enumerate();
     let clip = c
-        .retarget_clip(proto::RetargetClipRequest {
-            start: Some(start),
-            frames: frames
-                .map(|(i, j)| proto::SourceFrame {
-                    index: i as u64,
-                    joints: j.clone(),
-                })
-                .collect(),
-        })
+        .retarget_clip(rig.clip_request(start))
         .await
         .unwrap()
         .into_inner();

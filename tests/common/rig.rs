@@ -104,6 +104,24 @@ pub fn scene_id(id: &str) -> Option<proto::SceneRef> {
     })
 }
 
+impl Rig {
+    /// The whole clip as one RetargetClip request.
+    pub fn clip_request(&self, start: proto::RetargetStart) -> proto::RetargetClipRequest {
+        proto::RetargetClipRequest {
+            start: Some(start),
+            frames: self
+                .frames
+                .iter()
+                .enumerate()
+                .map(|(i, j)| proto::SourceFrame {
+                    index: i as u64,
+                    joints: j.clone(),
+                })
+                .collect(),
+        }
+    }
+}
+
 /// Uploads a scene file (format sniffed) with PutScene; its content id.
 pub async fn put_scene(
     c: &mut proto::retargeter_client::RetargeterClient<tonic::transport::Channel>,
