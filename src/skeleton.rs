@@ -125,9 +125,15 @@ impl Joint {
         )
     }
 
-    /// Joints a source rig may lack: [`JointMap::derive_missing`] places them.
+    /// Joints a source rig may lack: [`JointMap::derive_missing`] places them. Besides the
+    /// end joints and Spine1, sparse rigs (DeepMimic's 13 joints, some mocap exports) have no
+    /// neck, no clavicles or no wrists: those are carried rigidly by their parent.
     pub const fn is_derivable(self) -> bool {
-        self.is_end() || matches!(self, Spine1)
+        self.is_end()
+            || matches!(
+                self,
+                Spine1 | Neck | LeftShoulder | RightShoulder | LeftHand | RightHand
+            )
     }
 }
 
@@ -400,6 +406,11 @@ impl Skeleton {
         }
     }
 
+    /// This skeleton's size against the 1.8 m one every length constant is given for.
+    pub fn scale(&self) -> f32 {
+        self.height / DEFAULT_HEIGHT
+    }
+
     /// Hips height above the ground in the rest pose.
     pub fn hips_height(&self) -> f32 {
         self.offsets[Hips.index()].y
@@ -617,7 +628,7 @@ impl Proposal {
 impl JointMap {
     /// Propose a mapping of a source rig onto the canonical skeleton ([`mapping`]), with
     /// `overrides` winning: an overridden source joint leaves any other canonical joint the
-    /// automatic mapping gave it. End joints and Spine1 are derived when not found.
+    /// automatic mapping gave it. [`Joint::is_derivable`] joints are derived when not found.
     pub fn propose<S: AsRef<str>>(
         rig: &mapping::RigShape<'_, S>,
         overrides: &JointOverrides,
@@ -657,9 +668,12 @@ impl JointMap {
         JointMap::propose(rig, overrides).into_map()
     }
 
-    /// Fill derived joints of a canonical-order global pose from their neighbours: end joints
-    /// continue the parent bone (toes: forward and down from the ankle, forward taken from the
-    /// hips), Spine1 sits halfway between Spine and Spine2. Rotations are copied from the parent.
+    /// Fill derived joints of a canonical-order global pose from their neighbours: Spine1
+    /// halfway between Spine and Spine2, a neck or a clavicle on the line from Spine2 to the
+    /// head or upper arm (at the canonical share of that length), a wrist one canonical
+    /// forearm (scaled as the upper arm) along the forearm's rotation, end joints continuing
+    /// the parent bone (toes: forward and down from the ankle, forward taken from the hips).
+    /// Rotations are copied from the parent: a derived joint turns rigidly with it.
     pub fn derive_missing(&self, g: &mut GlobalPose) {
         let p = |g: &GlobalPose, j: Joint| g.positions[j.index()];
         let set = |g: &mut GlobalPose, j: Joint, pos: Vec3| {
@@ -673,6 +687,27 @@ impl JointMap {
         if derived(Spine1) {
             let m = (p(g, Spine) + p(g, Spine2)) * 0.5;
             set(g, Spine1, m);
+        }
+        for (joint, child) in [
+            (Neck, Head),
+            (LeftShoulder, LeftArm),
+            (RightShoulder, RightArm),
+        ] {
+            if derived(joint) {
+                let share = r(joint) / (r(joint) + r(child));
+                set(g, joint, p(g, Spine2).lerp(p(g, child), share));
+            }
+        }
+        for (hand, fore, upper) in [
+            (LeftHand, LeftForeArm, LeftArm),
+            (RightHand, RightForeArm, RightArm),
+        ] {
+            if derived(hand) {
+                let s = (p(g, fore) - p(g, upper)).length() / r(fore);
+                let offset = Vec3::from_array(REST_OFFSETS_1P8[hand.index()]) * s;
+                let pos = p(g, fore) + g.rotations[fore.index()] * offset;
+                set(g, hand, pos);
+            }
         }
         for (end, parent, grand) in [
             (HeadEnd, Head, Neck),

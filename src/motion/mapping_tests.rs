@@ -846,18 +846,10 @@ fn a_rig_without_arms_lists_the_arm_joints() {
     let file = parse("no-arms.bvh", &rig.bvh()).unwrap();
     let clip = MotionClip::from_bvh(&file, &BvhImport::CENTIMETRES);
     let e = clip.joint_map(&Default::default()).unwrap_err();
+    // Clavicles and wrists can be derived, upper arms and forearms cannot.
     assert_eq!(
         e.missing,
-        [
-            "LeftShoulder",
-            "LeftArm",
-            "LeftForeArm",
-            "LeftHand",
-            "RightShoulder",
-            "RightArm",
-            "RightForeArm",
-            "RightHand"
-        ]
+        ["LeftArm", "LeftForeArm", "RightArm", "RightForeArm"]
     );
 }
 
@@ -871,3 +863,79 @@ const MIXAMO_LEFT_LEGS: [Row; 5] = {
         ("LeftToe_End", "LeftToeBase", [0.0, 0.0, 6.0]),
     ]
 };
+
+#[test]
+fn maps_a_sparse_rig_without_neck_clavicles_or_wrists() {
+    // DeepMimic's humanoid: the arms hang from the one chest joint and end at the forearms.
+    check(&Family {
+        name: "sparse",
+        prefix: "",
+        centre: &[
+            ("Hips", "", [0.0, 95.0, 0.0]),
+            ("Chest", "Hips", [0.0, 24.0, 0.0]),
+            ("Head", "Chest", [0.0, 40.0, 0.0]),
+        ],
+        left: &[
+            ("LeftArm", "Chest", [18.0, 24.0, 0.0]),
+            ("LeftForeArm", "LeftArm", [28.0, 0.0, 0.0]),
+            ("LeftUpLeg", "Hips", [9.0, -5.0, 0.0]),
+            ("LeftLeg", "LeftUpLeg", [0.0, -42.0, 0.0]),
+            ("LeftFoot", "LeftLeg", [0.0, -40.0, 0.0]),
+        ],
+        mirror: mirror_word,
+        want: &[
+            (Joint::Hips, "Hips"),
+            (Joint::Spine, "Chest"),
+            (Joint::Spine2, "Chest"),
+            (Joint::Head, "Head"),
+            (Joint::LeftArm, "LeftArm"),
+            (Joint::LeftForeArm, "LeftForeArm"),
+            (Joint::LeftUpLeg, "LeftUpLeg"),
+            (Joint::LeftLeg, "LeftLeg"),
+            (Joint::LeftFoot, "LeftFoot"),
+        ],
+    });
+}
+
+/// The real DeepMimic walk (assets/real): on the canonical skeleton every frame keeps the
+/// source's upper arms, its forearms (to the End Site the derived wrist replaces) and its trunk
+/// (chest to head, through the derived neck) pointing the same way.
+#[test]
+fn a_real_sparse_rig_keeps_its_bone_directions() {
+    let path = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/assets/real/deepmimic_walk.bvh"
+    );
+    let file = parse(path, &std::fs::read_to_string(path).unwrap()).unwrap();
+    let clip = MotionClip::from_bvh(&file, &BvhImport::CENTIMETRES);
+    let map = clip.joint_map(&Default::default()).unwrap();
+    let skeleton = Skeleton::new(clip.bind_height());
+    let src = |name: &str| clip.joint_names.iter().position(|n| n == name).unwrap();
+    let angle = |a: glam::Vec3, b: glam::Vec3| a.angle_between(b).to_degrees();
+    let mut worst = 0.0f32;
+    for (f, pose) in clip.to_canonical_poses(&map).iter().enumerate() {
+        let g = skeleton.forward(pose);
+        let at = |j: Joint| g.position(j);
+        let s = |name: &str| clip.frames[f][src(name)].0;
+        for (side, arm, fore, hand) in [
+            ("Left", Joint::LeftArm, Joint::LeftForeArm, Joint::LeftHand),
+            (
+                "Right",
+                Joint::RightArm,
+                Joint::RightForeArm,
+                Joint::RightHand,
+            ),
+        ] {
+            let (a, fa) = (format!("{side}Arm"), format!("{side}ForeArm"));
+            worst = worst.max(angle(at(fore) - at(arm), s(&fa) - s(&a)));
+            let (_, r) = clip.frames[f][src(&fa)];
+            let end_site = file.joints[src(&fa)].end_site.unwrap();
+            worst = worst.max(angle(at(hand) - at(fore), r * end_site));
+        }
+        worst = worst.max(angle(
+            at(Joint::Head) - at(Joint::Spine2),
+            s("Head") - s("Chest"),
+        ));
+    }
+    assert!(worst < 1.0, "worst bone direction difference {worst:.2}°");
+}

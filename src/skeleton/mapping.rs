@@ -6,10 +6,10 @@
 //! found by name, and the path from the hips up to it is the spine chain; the hands are found by
 //! name, and their paths up to the spine chain are the arms. Along each chain, joints are
 //! placed by their fragments and, where a name says nothing, by their place in the chain (the
-//! joint above the forearm is the upper arm). Spine joints are spread onto Spine / Spine1 /
-//! Spine2: Spine is the first above the hips, Spine2 the one the arms hang from, Spine1 the
-//! middle of those in between (derived when there are none). Helper bones (IK, twist, roll)
-//! never take part.
+//! joint above the forearm is the upper arm); a rig without hands ends its arms at the
+//! forearms. Spine joints are spread onto Spine / Spine1 / Spine2: Spine is the first above the
+//! hips, Spine2 the one the arms hang from, Spine1 the middle of those in between (derived when
+//! there are none). Helper bones (IK, twist, roll) never take part.
 
 use super::names::{self, NameInfo, Part, Side};
 use super::{JOINT_COUNT, Joint};
@@ -191,33 +191,48 @@ pub fn propose<S: AsRef<str>>(
         .or_else(|| tree.shallowest(|i| tree.part(i) == Some(Part::Head) && in_body(i)));
     let spine = head.and_then(|h| tree.chain(hips, h)).unwrap_or_default();
     let on_spine = |i: usize| i == hips || spine.contains(&i);
-    let found = tree.pair(Part::Hand, |i| usable(i) && in_body(i) && !on_spine(i));
-    let hands = [
-        get(Joint::LeftHand).or(found[0]),
-        get(Joint::RightHand).or(found[1]),
-    ];
-    let branch = place_arms(&tree, hands, &spine, on_spine, &mut out);
+    let limb = |i: usize| usable(i) && in_body(i) && !on_spine(i);
+    let found = tree.pair(Part::Hand, limb);
+    let fore = tree.pair(Part::ForeArm, limb);
+    // A rig without wrists (DeepMimic) ends its arms at the forearm; the hand is derived.
+    let ends =
+        [(Joint::LeftHand, 0), (Joint::RightHand, 1)].map(|(j, s)| match get(j).or(found[s]) {
+            Some(hand) => Some(ArmEnd::Hand(hand)),
+            None => fore[s].map(ArmEnd::ForeArm),
+        });
+    let branch = place_arms(&tree, ends, &spine, on_spine, &mut out);
     place_spine(&tree, &spine, branch, &mut out);
     out
 }
 
-/// Both arms, each the path from its hand up to the nearest spine joint; returns the index in
+/// The lowest joint of an arm chain: the hand, or the forearm of a rig without wrists.
+#[derive(Clone, Copy)]
+enum ArmEnd {
+    Hand(usize),
+    ForeArm(usize),
+}
+
+/// Both arms, each the path from its end up to the nearest spine joint; returns the index in
 /// `spine` the arms hang from (the higher of the two).
 fn place_arms(
     tree: &Tree,
-    hands: [Option<usize>; 2],
+    ends: [Option<ArmEnd>; 2],
     spine: &[usize],
     on_spine: impl Fn(usize) -> bool,
     out: &mut [Option<usize>; JOINT_COUNT],
 ) -> Option<usize> {
     let mut branch = None;
-    for (hand, side) in hands.into_iter().zip([Side::Left, Side::Right]) {
-        let Some(hand) = hand else { continue };
-        let Some(top) = tree.up(hand).skip(1).find(|&a| on_spine(a)) else {
+    for (end, side) in ends.into_iter().zip([Side::Left, Side::Right]) {
+        let Some(end) = end else { continue };
+        let (ArmEnd::Hand(last) | ArmEnd::ForeArm(last)) = end;
+        let Some(top) = tree.up(last).skip(1).find(|&a| on_spine(a)) else {
             continue;
         };
-        if let Some(chain) = tree.chain(top, hand) {
-            place_arm(tree, &chain, side, out);
+        if let Some(chain) = tree.chain(top, last) {
+            match end {
+                ArmEnd::Hand(_) => place_arm(tree, &chain, side, out),
+                ArmEnd::ForeArm(_) => place_upper_arm(tree, &chain, chain.len() - 1, side, out),
+            }
             branch = branch.max(spine.iter().position(|&s| s == top));
         }
     }
@@ -260,14 +275,31 @@ fn place_arm(tree: &Tree, chain: &[usize], side: Side, out: &mut [Option<usize>;
     use Joint::*;
     let hand = chain.len() - 1;
     out[sided(side, LeftHand, RightHand)] = Some(chain[hand]);
-    let fore = place(tree, chain, hand, &[Part::ForeArm]);
-    let upper =
-        fore.and_then(|f| place(tree, chain, f, &[Part::UpperArm, Part::Arm, Part::Shoulder]));
+    out[sided(side, LeftHandEnd, RightHandEnd)] = hand_end(tree, chain[hand]);
+    if let Some(fore) = place(tree, chain, hand, &[Part::ForeArm]) {
+        place_upper_arm(tree, chain, fore, side, out);
+    }
+}
+
+/// Forearm (at `fore` in `chain`), upper arm and clavicle above it.
+fn place_upper_arm(
+    tree: &Tree,
+    chain: &[usize],
+    fore: usize,
+    side: Side,
+    out: &mut [Option<usize>; JOINT_COUNT],
+) {
+    use Joint::*;
+    let upper = place(
+        tree,
+        chain,
+        fore,
+        &[Part::UpperArm, Part::Arm, Part::Shoulder],
+    );
     let clavicle = upper.and_then(|u| place(tree, chain, u, &[Part::Clavicle, Part::Shoulder]));
-    out[sided(side, LeftForeArm, RightForeArm)] = fore.map(|i| chain[i]);
+    out[sided(side, LeftForeArm, RightForeArm)] = Some(chain[fore]);
     out[sided(side, LeftArm, RightArm)] = upper.map(|i| chain[i]);
     out[sided(side, LeftShoulder, RightShoulder)] = clavicle.map(|i| chain[i]);
-    out[sided(side, LeftHandEnd, RightHandEnd)] = hand_end(tree, chain[hand]);
 }
 
 /// The joint that ends the hand: the middle finger's first joint (about as far from the wrist

@@ -191,8 +191,10 @@ fn an_override_wins_and_moves_its_joint() {
 fn unmappable_lists_missing_joints() {
     let (n, p) = tree(&[("Hips", ""), ("Spine", "Hips"), ("Head", "Spine")]);
     let e = resolve(&n, &p, &JointOverrides::default()).unwrap_err();
-    assert!(e.missing.contains(&"Neck") && e.missing.contains(&"LeftFoot"));
-    assert!(!e.missing.contains(&"HeadEnd") && !e.missing.contains(&"Spine2"));
+    assert!(e.missing.contains(&"LeftArm") && e.missing.contains(&"LeftFoot"));
+    // Derivable joints are never missing; the one spine joint serves Spine and Spine2.
+    assert!(!e.missing.contains(&"HeadEnd") && !e.missing.contains(&"Neck"));
+    assert!(!e.missing.contains(&"Spine2"));
     assert!(e.to_string().contains("LeftForeArm"), "{e}");
     assert!(e.to_string().contains("pelvis=Hips"), "{e}");
 }
