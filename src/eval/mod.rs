@@ -211,7 +211,38 @@ pub struct PairedMetrics {
     /// The same over the pairs whose target keeps the source's affordance
     /// ([`crate::synth::pairs::PairRule::keeps_affordance`]).
     pub posture_same_affordance: fidelity::PostureChange,
+    /// The same-affordance pairs outside the posture targets (lean within 10°, seat offset
+    /// within 3 cm), each beside what the ground truth does there.
+    pub posture_outliers: Vec<PostureOutlier>,
     pub seconds: f64,
+}
+
+/// One same-affordance pair whose output leaves the posture targets.
+#[derive(Clone, Debug, Default, Serialize, Deserialize)]
+#[serde(default)]
+pub struct PostureOutlier {
+    pub pair: usize,
+    pub rule: String,
+    /// Trunk lean (degrees): source, output, ground truth.
+    pub lean_deg: [f32; 3],
+    /// Hips over the seat (cm): source, output, ground truth; `None` without a seat below.
+    pub seat_offset_cm: [Option<f32>; 3],
+}
+
+impl PostureOutlier {
+    /// `Some` when `out` leaves the targets against `src`.
+    fn of(pair: usize, rule: &str, [src, out, gt]: [&fidelity::Posture; 3]) -> Option<Self> {
+        let seat = |p: &fidelity::Posture| p.seat_offset.map(|o| o * 100.0);
+        let moved = seat(out)
+            .zip(seat(src))
+            .is_some_and(|(o, s)| (o - s).abs() > 3.0);
+        ((out.lean_deg - src.lean_deg).abs() > 10.0 || moved).then(|| PostureOutlier {
+            pair,
+            rule: rule.to_string(),
+            lean_deg: [src.lean_deg, out.lean_deg, gt.lean_deg],
+            seat_offset_cm: [seat(src), seat(out), seat(gt)],
+        })
+    }
 }
 
 fn check_len(out: &Output, n: usize, what: &str) -> anyhow::Result<()> {
@@ -264,21 +295,20 @@ pub fn eval_test(
     Ok((m, outs))
 }
 
-/// Add the seated-posture change of `out` (on `scene`) against the source clip `src`.
+/// Add the seated-posture change of `out` (on `scene`) against the source clip `src`; returns
+/// both postures (source, output) when the source sits.
 fn posture_change(
     acc: &mut fidelity::PostureChange,
     src: &EvalClip,
     scene: &Scene,
     out: &[GlobalPose],
-) {
+) -> Option<[fidelity::Posture; 2]> {
     let seated: Vec<bool> = src.contacts.iter().map(fidelity::sits).collect();
     let n = out.len().min(seated.len());
-    if let (Some(a), Some(b)) = (
-        fidelity::Posture::of(&src.scene, &src.global, &seated),
-        fidelity::Posture::of(scene, &out[..n], &seated[..n]),
-    ) {
-        acc.add(&a, &b);
-    }
+    let a = fidelity::Posture::of(&src.scene, &src.global, &seated)?;
+    let b = fidelity::Posture::of(scene, &out[..n], &seated[..n])?;
+    acc.add(&a, &b);
+    Some([a, b])
 }
 
 /// Run `r` on every pair (source clip → target scene) and compare with the ground truth.
@@ -319,13 +349,21 @@ pub fn eval_paired(
         m.root_key_joint_error_cm += root;
         posture_change(&mut m.posture_vs_source, &p.source, &gt.scene, &o.global);
         let rule = p.source.meta.pair.as_ref().map_or("?", |r| r.rule.as_str());
-        if crate::synth::pairs::PairRule::named(rule).is_some_and(|r| r.keeps_affordance()) {
-            posture_change(
+        if crate::synth::pairs::PairRule::named(rule).is_some_and(|r| r.keeps_affordance())
+            && let Some([a, b]) = posture_change(
                 &mut m.posture_same_affordance,
                 &p.source,
                 &gt.scene,
                 &o.global,
-            );
+            )
+        {
+            let seated: Vec<bool> = p.source.contacts.iter().map(fidelity::sits).collect();
+            let n = gt.len().min(seated.len());
+            let truth = fidelity::Posture::of(&gt.scene, &gt.global[..n], &seated[..n]);
+            let id = p.source.meta.id as usize / 2;
+            if let Some(c) = truth.and_then(|t| PostureOutlier::of(id, rule, [&a, &b, &t])) {
+                m.posture_outliers.push(c);
+            }
         }
         let e = m.by_rule.entry(rule.to_string()).or_default();
         e.pairs += 1;

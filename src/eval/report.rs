@@ -369,6 +369,39 @@ impl Report {
             );
         }
         let _ = writeln!(s);
+        self.posture_outliers(s);
+    }
+
+    /// The faithful method's same-affordance pairs outside the posture targets.
+    fn posture_outliers(&self, s: &mut String) {
+        let Some(p) = self.faithful.paired.as_ref() else {
+            return;
+        };
+        if p.posture_outliers.is_empty() {
+            return;
+        }
+        let _ = writeln!(
+            s,
+            "Pairs where **Ours, faithful** leaves the targets (lean within 10°, seat offset \
+             within 3 cm), beside what the ground truth does there:\n\n\
+             | Pair | rule | lean source / output / ground truth (°) | seat offset source / \
+             output / ground truth (cm) |\n|---:|---|---|---|"
+        );
+        let cm = |v: Option<f32>| v.map_or("–".to_string(), |v| format!("{v:.1}"));
+        for o in &p.posture_outliers {
+            let [a, b, c] = o.lean_deg;
+            let [x, y, z] = o.seat_offset_cm;
+            let _ = writeln!(
+                s,
+                "| {} | {} | {a:.1} / {b:.1} / {c:.1} | {} / {} / {} |",
+                o.pair,
+                o.rule,
+                cm(x),
+                cm(y),
+                cm(z)
+            );
+        }
+        let _ = writeln!(s);
     }
 
     /// Real clips: identity and other seats, both methods.
