@@ -17,6 +17,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     tonic_prost_build::configure()
         .build_server(true)
         .build_client(true)
+        // INVALID_ARGUMENT, not INTERNAL, for a message that is not protobuf.
+        .codec_path("crate::server::grpc::codec::Codec")
         // Scene uploads are handed to the cache without a copy.
         .bytes(".")
         .compile_fds(fds)?;

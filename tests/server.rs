@@ -1530,6 +1530,87 @@ async fn malformed_messages_at_each_position_end_the_stream_naming_them() {
     }
 }
 
+/// A client codec that sends its messages as given bytes, to put bytes that are not protobuf
+/// on a stream.
+#[derive(Default)]
+struct RawCodec;
+
+struct RawEncoder;
+
+impl tonic::codec::Encoder for RawEncoder {
+    type Item = bytes::Bytes;
+    type Error = tonic::Status;
+    fn encode(
+        &mut self,
+        item: bytes::Bytes,
+        buf: &mut tonic::codec::EncodeBuf<'_>,
+    ) -> Result<(), tonic::Status> {
+        bytes::BufMut::put(buf, item);
+        Ok(())
+    }
+}
+
+impl tonic::codec::Codec for RawCodec {
+    type Encode = bytes::Bytes;
+    type Decode = proto::RetargetResponse;
+    type Encoder = RawEncoder;
+    type Decoder = tonic_prost::ProstDecoder<proto::RetargetResponse>;
+    fn encoder(&mut self) -> RawEncoder {
+        RawEncoder
+    }
+    fn decoder(&mut self) -> Self::Decoder {
+        Default::default()
+    }
+}
+
+/// A stream message that is not protobuf (a field whose length runs past the message): the
+/// earlier frames answered, then INVALID_ARGUMENT naming `frame`, not INTERNAL, which a client
+/// would read as the server's fault.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_message_that_is_not_protobuf_is_invalid_argument_naming_it() {
+    use prost::Message;
+    let f = fixtures();
+    let server = Server::start(&[]);
+    let mut c = server.client().await;
+    let (source, target) = (
+        put(&mut c, &f.source_glb).await,
+        put(&mut c, &f.target_glb).await,
+    );
+    let (fps, height, frames) = source_frames();
+    let channel = Channel::from_shared(server.grpc.clone())
+        .unwrap()
+        .connect()
+        .await
+        .unwrap();
+    let mut grpc = tonic::client::Grpc::new(channel);
+    grpc.ready().await.unwrap();
+    let (tx, rx) = mpsc::channel::<bytes::Bytes>(8);
+    let start = start_msg(&source, &target, fps, height);
+    tx.send(start.encode_to_vec().into()).await.unwrap();
+    tx.send(frame_msg(0, frames[0].clone()).encode_to_vec().into())
+        .await
+        .unwrap();
+    // Field 2 (frame), length 5, one byte of it.
+    tx.send(bytes::Bytes::from_static(&[0x12, 0x05, 0x01]))
+        .await
+        .unwrap();
+    let path = http::uri::PathAndQuery::from_static("/interfacerays.v1.Retargeter/Retarget");
+    let rx = grpc
+        .streaming(tonic::Request::new(ReceiverStream::new(rx)), path, RawCodec)
+        .await
+        .expect("stream opens")
+        .into_inner();
+    let mut s = Stream {
+        tx: mpsc::channel(1).0,
+        rx,
+    };
+    assert_eq!(next_frame(&mut s).await.unwrap().unwrap().index, 0);
+    let e = next_frame(&mut s).await.unwrap_err();
+    assert_eq!(e.code(), tonic::Code::InvalidArgument, "{e:?}");
+    assert_eq!(violated_field(&e).as_deref(), Some("frame"), "{e:?}");
+    assert!(e.message().contains("not valid protobuf"), "{e:?}");
+}
+
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn a_stalled_client_is_ended_deadline_exceeded_after_its_answers() {
     let f = fixtures();

@@ -301,6 +301,27 @@ mod tests {
     }
 
     #[test]
+    fn no_server_error_is_out_of_range() {
+        // tonic's decoder is then the only OUT_OF_RANGE, as `layers::TooLarge` reads it.
+        use ErrorKind::*;
+        for kind in [
+            InvalidArgument,
+            FailedPrecondition,
+            NotFound,
+            ResourceExhausted,
+            Unauthenticated,
+            Unavailable,
+            DeadlineExceeded,
+            MethodNotAllowed,
+            UnsupportedMediaType,
+            Internal,
+        ] {
+            let code = ApiError::new(kind, "x").grpc_code();
+            assert_ne!(code, tonic::Code::OutOfRange, "{kind:?}");
+        }
+    }
+
+    #[test]
     fn problem_json() {
         let e = ApiError::overloaded("session", Duration::from_secs(2));
         let r = e.clone().into_response();

@@ -314,11 +314,11 @@ pub struct TooLarge<S> {
     layer: TooLargeLayer,
 }
 
-/// The decoder's refusal of an oversized message, if `res` is one.
+/// The decoder's refusal of an oversized message, if `res` is one: tonic's decoder is the only
+/// source of OUT_OF_RANGE, since no server error maps to it (`ApiError::grpc_code`).
 fn decoder_too_large<B>(res: &Response<B>) -> Option<String> {
     let status = tonic::Status::from_header_map(res.headers())?;
-    (status.code() == tonic::Code::OutOfRange && status.message().contains("length too large"))
-        .then(|| status.message().to_string())
+    (status.code() == tonic::Code::OutOfRange).then(|| status.message().to_string())
 }
 
 impl<S, B> Service<Request<B>> for TooLarge<S>

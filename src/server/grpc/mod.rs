@@ -2,6 +2,7 @@
 //! stream, owned by the stream's task; frames are answered one by one, in order. [`serve`]
 //! runs the listener; [`errors`] is the one mapping of domain errors to gRPC errors.
 
+pub mod codec;
 pub mod errors;
 pub mod serve;
 
@@ -253,7 +254,8 @@ fn inbound_error(e: &Status, field: &str, limit: usize) -> End {
         tonic::Code::OutOfRange | tonic::Code::ResourceExhausted => {
             End::Error(ApiError::message_too_large(e.message(), limit).with_field(field))
         }
-        tonic::Code::Internal if e.message().contains("decode") => End::Error(ApiError::invalid(
+        // Only the codec answers INVALID_ARGUMENT here: not protobuf.
+        tonic::Code::InvalidArgument => End::Error(ApiError::invalid(
             field,
             format!("not a valid RetargetRequest: {}", e.message()),
         )),
