@@ -64,7 +64,7 @@ fn rays(c: &mut Criterion) {
                 root,
                 |b, root| {
                     b.iter(|| {
-                        buf.cast(black_box(&scene), black_box(root));
+                        buf.sense_into(black_box(&scene), black_box(root));
                         black_box(&buf);
                     })
                 },
@@ -75,7 +75,7 @@ fn rays(c: &mut Criterion) {
 }
 
 /// The vertical (140, column grid) and horizontal (400, BVH) rays of one frame separately, as
-/// world-space rays built the way `InterFaceRays::cast` builds them.
+/// world-space rays built the way `InterFaceRays::sense_into` builds them.
 fn rays_by_kind(c: &mut Criterion) {
     let scene = scene(30_000);
     let mut g = c.benchmark_group("rays_by_kind30k");
@@ -117,7 +117,7 @@ fn sensors(c: &mut Criterion) {
     let mut iiw = Iiw::default();
     g.bench_function("iiw", |b| {
         b.iter(|| {
-            iiw.compute(
+            iiw.sense_into(
                 black_box(&rays),
                 black_box(&pose),
                 &root,
@@ -130,14 +130,14 @@ fn sensors(c: &mut Criterion) {
     let mut voxel = Voxel::default();
     g.bench_function("voxel", |b| {
         b.iter(|| {
-            voxel.sense(black_box(&scene), black_box(&root));
+            voxel.sense_into(black_box(&scene), black_box(&root));
             black_box(&voxel);
         })
     });
     let mut cylinder = Cylinder::default();
     g.bench_function("cylinder", |b| {
         b.iter(|| {
-            cylinder.sense(black_box(&scene), black_box(&root));
+            cylinder.sense_into(black_box(&scene), black_box(&root));
             black_box(&cylinder);
         })
     });

@@ -8,7 +8,7 @@
 //! in world space plus a 400 m ground quad at y = 0 (two triangles standing in for the ground
 //! plane, so both sides hit the same surfaces). RAYS.json holds, for each root of
 //! `fixtures::BENCH_ROOTS`, the 540 InterFaceRays in world space (origins, unit directions,
-//! built exactly as `InterFaceRays::cast` builds them) and this crate's hit points in world space
+//! built exactly as `InterFaceRays::sense_into` builds them) and this crate's hit points in world space
 //! (`null` for a miss), for checking agreement.
 
 use anyhow::{Context, Result};

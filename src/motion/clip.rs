@@ -2,13 +2,13 @@
 //! [`CanonicalClip`] (local poses of the canonical skeleton, as synthesized or solved).
 //!
 //! **From a source rig to the canonical skeleton.** Positions are simple: a mapped canonical
-//! joint takes its source joint's world position, and the derived ones (end joints, Spine1)
-//! come from [`JointMap::derive_missing`]. Rotations need a *rest-pose correction*: a source
-//! joint's world rotation is relative to the source's own bind pose (for BVH: the pose the
-//! OFFSETs define, every rotation the identity, whatever shape that is — A-pose, facing +X,
-//! lying in a Z-up world), while a canonical rotation is relative to the canonical T-pose
-//! facing +Z. Copying source rotations would give key-joint up/forward vectors (p^key) that
-//! disagree with the positions. So, per mapped canonical joint j, we compute once
+//! joint takes its source joint's world position, and the derived ones (end joints, Spine1, a
+//! missing neck, clavicle or wrist) come from [`JointMap::derive_missing`]. Rotations need a
+//! *rest-pose correction*: a source joint's world rotation is relative to the source's own bind
+//! pose (for BVH: the pose the OFFSETs define, every rotation the identity, whatever shape that
+//! is — A-pose, facing +X, lying in a Z-up world), while a canonical rotation is relative to the
+//! canonical T-pose facing +Z. Copying source rotations would give key-joint up/forward vectors
+//! (p^key) that disagree with the positions. So, per mapped canonical joint j, we compute once
 //!
 //! ```text
 //! C_j = B_j⁻¹ · A_j        R_canonical_j(t) = R_source_j(t) · C_j
@@ -83,6 +83,24 @@ impl MotionClip {
         }
     }
 
+    /// A clip of one rig with one frame, all joints at the origin, for a caller that converts
+    /// a live stream frame by frame: it writes each frame into `frames[0]`.
+    pub fn live(
+        fps: f32,
+        joint_names: Vec<String>,
+        parents: Vec<Option<usize>>,
+        bind: Vec<(Vec3, Quat)>,
+    ) -> MotionClip {
+        let frame = vec![(Vec3::ZERO, Quat::IDENTITY); joint_names.len()];
+        MotionClip {
+            fps,
+            joint_names,
+            parents,
+            bind,
+            frames: vec![frame],
+        }
+    }
+
     pub fn len(&self) -> usize {
         self.frames.len()
     }
@@ -146,9 +164,11 @@ impl MotionClip {
             (Some(pa), Some(pb)) => Some((can[b.index()] - can[a.index()], pb - pa)),
             _ => None,
         };
-        // The body frame: canonical (X left, Y up, Z forward) onto the source's.
+        // The body frame: canonical (X left, Y up, Z forward) onto the source's; up from the
+        // head where the rig has no neck.
+        let up = pair(Joint::Hips, Joint::Neck).or_else(|| pair(Joint::Hips, Joint::Head));
         let body = pair(Joint::RightUpLeg, Joint::LeftUpLeg)
-            .zip(pair(Joint::Hips, Joint::Neck))
+            .zip(up)
             .and_then(|((lc, ls), (uc, us))| align(lc, uc, ls, us))
             .unwrap_or(Quat::IDENTITY);
         let mut out = [Quat::IDENTITY; JOINT_COUNT];

@@ -16,6 +16,7 @@
 pub mod anim_file;
 pub mod bvh;
 pub mod clip;
+pub mod euler;
 pub mod fbx_in;
 pub mod gltf_in;
 pub mod gltf_out;

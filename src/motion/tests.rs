@@ -1,6 +1,6 @@
 //! Foreign rigs end to end: BVH text → `BvhFile` → `MotionClip` → canonical poses.
 
-use super::bvh::{self, BvhFile, BvhImport, Channel, canonical_file, euler_zxy_degrees, parse};
+use super::bvh::{self, BvhFile, BvhImport, Channel, canonical_file, parse};
 use super::clip::MotionClip;
 use crate::skeleton::{GlobalPose, JOINT_COUNT, Joint, JointSource, Pose, RigConvention, Skeleton};
 use glam::{Quat, Vec3};
@@ -430,7 +430,7 @@ fn unmappable_rig_lists_missing_joints() {
     assert_eq!(e.convention, RigConvention::Canonical);
     let want: Vec<&str> = Joint::ALL
         .into_iter()
-        .filter(|&j| !j.is_end() && j != Joint::Spine1 && j != Joint::Head)
+        .filter(|&j| !j.is_derivable() && j != Joint::Head)
         .map(Joint::name)
         .collect();
     assert_eq!(e.missing, want);
@@ -438,7 +438,7 @@ fn unmappable_rig_lists_missing_joints() {
     // An override (source = canonical) anchors the walk; the rest must still be found.
     let partial = clip.overrides([("root", "hips")]).unwrap();
     let e = clip.joint_map(&partial).unwrap_err();
-    assert!(!e.missing.contains(&"Hips") && e.missing.contains(&"Neck"));
+    assert!(!e.missing.contains(&"Hips") && e.missing.contains(&"LeftArm"));
 }
 
 /// Deterministic varied poses (walking hips, assorted joint rotations).
@@ -474,7 +474,7 @@ fn reshaped_rig(s: &Skeleton, poses: &[Pose], shape: &[Quat; JOINT_COUNT]) -> Bv
         for j in Joint::ALL {
             let wp = j.parent().map_or(Quat::IDENTITY, |p| shape[p.index()]);
             let local = wp * pose.rotations[j.index()] * shape[j.index()].conjugate();
-            let [z, x, y] = euler_zxy_degrees(local);
+            let [z, x, y] = super::euler::zxy_degrees(local);
             let k = 3 + 3 * j.index();
             row[k..k + 3].copy_from_slice(&[z as f32, x as f32, y as f32]);
         }
@@ -589,7 +589,8 @@ fn rest_correction_handles_a_z_up_file() {
         let h = up * (pose.hips * 100.0);
         row[..3].copy_from_slice(&h.to_array());
         for j in Joint::ALL {
-            let [z, x, y] = euler_zxy_degrees(up * pose.rotations[j.index()] * up.conjugate());
+            let [z, x, y] =
+                super::euler::zxy_degrees(up * pose.rotations[j.index()] * up.conjugate());
             let k = 3 + 3 * j.index();
             row[k..k + 3].copy_from_slice(&[z as f32, x as f32, y as f32]);
         }

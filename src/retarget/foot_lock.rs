@@ -9,7 +9,7 @@
 
 use super::Tuning;
 use crate::sensing::contact::TOE_GROUND_HEIGHT;
-use crate::skeleton::{DEFAULT_HEIGHT, GlobalPose, Pose, Skeleton};
+use crate::skeleton::{GlobalPose, Pose, Skeleton};
 use crate::solve::feet::{Leg, shift_foot};
 use glam::Vec3;
 
@@ -66,7 +66,7 @@ impl FootLock {
         keep: [bool; 2],
         tune: &Tuning,
     ) -> usize {
-        let s = skeleton.height / DEFAULT_HEIGHT;
+        let s = skeleton.scale();
         let ground = TOE_GROUND_HEIGHT * s;
         let mut pinned = 0;
         for ((foot, leg), keep) in self.feet.iter_mut().zip(Leg::BOTH).zip(keep) {

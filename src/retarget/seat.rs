@@ -10,9 +10,7 @@
 use super::Tuning;
 use crate::scene::{Label, Scene};
 use crate::sensing::contact::{COLLIDER_RADIUS, ContactLabels};
-use crate::skeleton::{
-    CONTACT_SENSORS, DEFAULT_HEIGHT, Effector, GlobalPose, Joint, Pose, Skeleton,
-};
+use crate::skeleton::{CONTACT_SENSORS, Effector, GlobalPose, Joint, Pose, Skeleton};
 use crate::solve::feet::{Leg, shift_foot};
 use glam::Vec3;
 
@@ -91,7 +89,7 @@ pub fn plant_seated_feet(
     global: &mut GlobalPose,
     t: &Tuning,
 ) -> usize {
-    let s = skeleton.height / DEFAULT_HEIGHT;
+    let s = skeleton.scale();
     let mut planted = 0;
     for (leg, eff) in [
         (Leg::Left, Effector::LeftFoot),

@@ -497,8 +497,8 @@ impl Session {
         let (src, tar) = (&*self.cfg.source, &*self.cfg.target);
         let source_contacts = ContactLabels::sense(src, g, self.cfg.height);
         let mut remapped = self.cfg.rules.apply(&source_contacts, tar);
-        self.source_rays.cast(src, &root);
-        self.target_rays.cast(tar, &root);
+        self.source_rays.sense_into(src, &root);
+        self.target_rays.sense_into(tar, &root);
 
         // Eq. 12 targets for the hands, and for the hips on a seat (the pelvis keeps its offset
         // from the surface the same way); across a remapped label, the nearest point of the new
@@ -566,12 +566,12 @@ impl Session {
             c.set_rays(&self.target_rays);
         }
         if self.needs_voxel {
-            self.voxel.sense(tar, &root);
+            self.voxel.sense_into(tar, &root);
             c.voxel.clear();
             c.voxel.extend_from_slice(&self.voxel.values);
         }
         if self.needs_cylinder {
-            self.cylinder.sense(tar, &root);
+            self.cylinder.sense_into(tar, &root);
             c.cylinder.clear();
             c.cylinder.extend_from_slice(&self.cylinder.values);
         }

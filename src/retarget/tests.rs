@@ -600,8 +600,12 @@ fn the_dataset_and_the_session_build_the_same_condition() {
         }
     };
     let mut want = Vec::new();
+    let mut fixture = None;
     for (i, (frame, f)) in frames.iter().zip(&features).enumerate() {
         let c = sess.prepare(frame).unwrap();
+        if i == FIXTURE_FRAME {
+            fixture = Some(condition_fixture(f, c));
+        }
         assert_eq!(c.ray_pos, f.ray_pos, "frame {i}: ray_pos");
         one_hot(&f.ray_label, &mut want);
         assert_eq!(c.ray_label_onehot, want, "frame {i}: ray_label");
@@ -623,5 +627,70 @@ fn the_dataset_and_the_session_build_the_same_condition() {
             key_pose: f.key_pose,
         };
         sess.finish(&out).unwrap();
+    }
+    check_fixture(&fixture.unwrap());
+}
+
+/// The frame of [`the_dataset_and_the_session_build_the_same_condition`] kept for the training
+/// package's own check (training/tests/test_condition.py): mid-clip, with history.
+const FIXTURE_FRAME: usize = 45;
+const FIXTURE: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/training/tests/condition.json");
+
+/// One dataset row as the Rust writer stores it, beside the session's condition of the same
+/// frame (the decoders' ONNX inputs).
+fn condition_fixture(
+    f: &crate::synth::features::FrameFeatures,
+    c: &crate::infer::Condition,
+) -> serde_json::Value {
+    serde_json::json!({
+        "about": "A dataset row (as synth writes it) and the session's condition for the same \
+            frame. Written by the Rust test the_dataset_and_the_session_build_the_same_condition \
+            (IR_UPDATE_FIXTURES=1), read by training/tests/test_condition.py.",
+        "row": {
+            "ray_pos": f.ray_pos,
+            "ray_label": f.ray_label.to_vec(),
+            "contact_body": f.contact_body,
+            "contact_furniture": f.contact_furniture,
+            "prev_key_pose": f.prev_key_pose.to_vec(),
+            "root_vel_hist": f.root_vel_hist,
+        },
+        "condition": {
+            "ray_pos": c.ray_pos,
+            "ray_label_onehot": c.ray_label_onehot,
+            "contact_body": c.contact_body,
+            "contact_furniture_onehot": c.contact_furniture_onehot.to_vec(),
+            "prev_key_pose": c.prev_key_pose.to_vec(),
+            "root_vel_hist": c.root_vel_hist,
+        },
+    })
+}
+
+/// The committed fixture is this code's: integers exactly, floats to 1e-5 (another libm may
+/// round a sine differently). `IR_UPDATE_FIXTURES=1` rewrites it.
+fn check_fixture(now: &serde_json::Value) {
+    if std::env::var_os("IR_UPDATE_FIXTURES").is_some() {
+        std::fs::write(FIXTURE, format!("{now}\n")).unwrap();
+        return;
+    }
+    let text = std::fs::read_to_string(FIXTURE).expect("training/tests/condition.json");
+    let committed: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let mut flat = (Vec::new(), Vec::new());
+    numbers(now, &mut flat.0);
+    numbers(&committed, &mut flat.1);
+    assert_eq!(flat.0.len(), flat.1.len(), "{FIXTURE}: another layout");
+    for (i, (a, b)) in flat.0.iter().zip(&flat.1).enumerate() {
+        assert!(
+            (a - b).abs() <= 1e-5 * (1.0 + b.abs()),
+            "{FIXTURE}: number {i} is {b}, the code gives {a} (IR_UPDATE_FIXTURES=1 rewrites it)"
+        );
+    }
+}
+
+fn numbers(v: &serde_json::Value, out: &mut Vec<f64>) {
+    match v {
+        serde_json::Value::Number(n) => out.extend(n.as_f64()),
+        serde_json::Value::Array(a) => a.iter().for_each(|x| numbers(x, out)),
+        serde_json::Value::Object(o) => o.values().for_each(|x| numbers(x, out)),
+        _ => {}
     }
 }

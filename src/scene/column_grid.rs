@@ -458,7 +458,7 @@ mod tests {
             }
         }
         // The vertical InterFaceRays from a ring of roots (world-space origins built as
-        // `InterFaceRays::cast` builds them).
+        // `InterFaceRays::sense_into` builds them).
         use crate::sensing::rays::{LOCAL_RAYS, VERTICAL_RAYS};
         use crate::sensing::root::Root;
         for k in 0..200 {

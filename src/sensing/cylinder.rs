@@ -88,7 +88,7 @@ impl Default for Cylinder {
 
 impl Cylinder {
     /// Sense `scene` around `root`, overwriting this buffer (no allocation).
-    pub fn sense(&mut self, scene: &Scene, root: &Root) {
+    pub fn sense_into(&mut self, scene: &Scene, root: &Root) {
         for (v, &local) in self.values.iter_mut().zip(CYLINDER_CENTRES.iter()) {
             let centre = root.to_world(local);
             *v = scene
@@ -100,9 +100,9 @@ impl Cylinder {
     }
 
     /// Convenience: a fresh buffer sensed once.
-    pub fn sensed(scene: &Scene, root: &Root) -> Cylinder {
+    pub fn sense(scene: &Scene, root: &Root) -> Cylinder {
         let mut c = Cylinder::default();
-        c.sense(scene, root);
+        c.sense_into(scene, root);
         c
     }
 }
@@ -152,7 +152,7 @@ mod tests {
     #[test]
     fn box_occupies_nearby_spheres_only() {
         let scene = Scene::build("t", vec![block()], &SceneLimits::default()).unwrap();
-        let c = Cylinder::sensed(&scene, &Root::default());
+        let c = Cylinder::sense(&scene, &Root::default());
         // Centre (0, 0.5, 0.5) lies on the top face.
         let on = sphere_index(2, 2, 0);
         assert!((CYLINDER_CENTRES[on] - vec3(0.0, 0.5, 0.5)).length() < 1e-6);
@@ -181,20 +181,20 @@ mod tests {
             at,
         ));
         let moved = Scene::build("t", vec![moved], &SceneLimits::default()).unwrap();
-        let a = Cylinder::sensed(&scene, &Root::default());
-        let b = Cylinder::sensed(&moved, &Root::new(at.x, at.z, yaw));
+        let a = Cylinder::sense(&scene, &Root::default());
+        let b = Cylinder::sense(&moved, &Root::new(at.x, at.z, yaw));
         for (i, (x, y)) in a.values.iter().zip(&b.values).enumerate() {
             assert!((x - y).abs() < 1e-4, "sphere {i}: {x} vs {y}");
         }
         assert!(a.values.iter().any(|&v| v > 0.5));
         // Turning the root alone changes the pattern.
-        let c = Cylinder::sensed(&scene, &Root::new(0.0, 0.0, yaw));
+        let c = Cylinder::sense(&scene, &Root::new(0.0, 0.0, yaw));
         assert_ne!(a.values, c.values);
     }
 
     #[test]
     fn empty_scene_is_all_zero() {
-        let c = Cylinder::sensed(&Scene::empty(), &Root::new(1.0, 2.0, 0.3));
+        let c = Cylinder::sense(&Scene::empty(), &Root::new(1.0, 2.0, 0.3));
         assert!(c.values.iter().all(|&v| v == 0.0));
     }
 }

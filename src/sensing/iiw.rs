@@ -41,7 +41,7 @@ impl Default for Iiw {
 impl Iiw {
     /// Compute E^IIW in place from the frame's rays, pose, root and contacts. A hand or foot
     /// column is zero where the effector is not in contact or the ray hit a different label.
-    pub fn compute(
+    pub fn sense_into(
         &mut self,
         rays: &InterFaceRays,
         pose: &GlobalPose,
@@ -82,7 +82,7 @@ impl Iiw {
         height: f32,
     ) -> Iiw {
         let mut w = Iiw::default();
-        w.compute(rays, pose, root, contacts, height);
+        w.sense_into(rays, pose, root, contacts, height);
         w
     }
 

@@ -124,7 +124,7 @@ impl Default for InterFaceRays {
 
 impl InterFaceRays {
     /// Cast all 540 rays on `scene` from `root`, overwriting this buffer (no allocation).
-    pub fn cast(&mut self, scene: &Scene, root: &Root) {
+    pub fn sense_into(&mut self, scene: &Scene, root: &Root) {
         // Only the 20 directions need rotating: vertical rays go straight down (exactly, so the
         // scene answers them from its column grid) from points along those directions, and
         // horizontal rays start on the root's vertical axis. A hit in R's frame is the local
@@ -168,7 +168,7 @@ impl InterFaceRays {
     /// Convenience: a fresh buffer cast once.
     pub fn sense(scene: &Scene, root: &Root) -> InterFaceRays {
         let mut r = InterFaceRays::default();
-        r.cast(scene, root);
+        r.sense_into(scene, root);
         r
     }
 

@@ -87,7 +87,7 @@ impl Voxel {
     }
 
     /// Sense `scene` around `root`, overwriting this buffer (no allocation).
-    pub fn sense(&mut self, scene: &Scene, root: &Root) {
+    pub fn sense_into(&mut self, scene: &Scene, root: &Root) {
         for (cell, &local) in self
             .values
             .chunks_exact_mut(VOXEL_STRIDE)
@@ -102,9 +102,9 @@ impl Voxel {
     }
 
     /// Convenience: a fresh buffer sensed once.
-    pub fn sensed(scene: &Scene, root: &Root) -> Voxel {
+    pub fn sense(scene: &Scene, root: &Root) -> Voxel {
         let mut v = Voxel::default();
-        v.sense(scene, root);
+        v.sense_into(scene, root);
         v
     }
 }
@@ -142,7 +142,7 @@ mod tests {
     #[test]
     fn box_occupies_nearby_cells_only() {
         let scene = Scene::build("t", vec![block()], &SceneLimits::default()).unwrap();
-        let v = Voxel::sensed(&scene, &Root::default());
+        let v = Voxel::sense(&scene, &Root::default());
         let on = cell_index(4, 2, 5);
         assert_eq!(VOXEL_CENTRES[on], vec3(0.125, 0.625, 0.375));
         assert!((v.occupancy(on) - 1.0).abs() < 1e-5);
@@ -167,18 +167,18 @@ mod tests {
             at,
         ));
         let moved = Scene::build("t", vec![moved], &SceneLimits::default()).unwrap();
-        let a = Voxel::sensed(&scene, &Root::default());
-        let b = Voxel::sensed(&moved, &Root::new(at.x, at.z, yaw));
+        let a = Voxel::sense(&scene, &Root::default());
+        let b = Voxel::sense(&moved, &Root::new(at.x, at.z, yaw));
         for (i, (x, y)) in a.values.iter().zip(&b.values).enumerate() {
             assert!((x - y).abs() < 1e-4, "value {i}: {x} vs {y}");
         }
-        let c = Voxel::sensed(&scene, &Root::new(0.0, 0.0, yaw));
+        let c = Voxel::sense(&scene, &Root::new(0.0, 0.0, yaw));
         assert_ne!(a.values, c.values);
     }
 
     #[test]
     fn empty_scene_is_all_zero() {
-        let v = Voxel::sensed(&Scene::empty(), &Root::new(1.0, 2.0, 0.3));
+        let v = Voxel::sense(&Scene::empty(), &Root::new(1.0, 2.0, 0.3));
         assert!((0..VOXEL_CELLS).all(|i| v.occupancy(i) == 0.0));
         assert_eq!(v, Voxel::default());
     }

@@ -17,7 +17,9 @@ use crate::motion::hierarchy::{self, HierarchyError};
 use crate::motion::limits::MotionLimits;
 use crate::motion::rig_pose::{RigPose, RigPoser};
 use crate::retarget::Tuning;
-use crate::retarget::{Method, RetargetError, SessionConfig, SessionOptions, StepOutput};
+use crate::retarget::{
+    MODEL_FPS, Method, RetargetError, SessionConfig, SessionOptions, StepOutput,
+};
 use crate::scene::import::{Format, UpAxis};
 use crate::scene::{Label, Mesh, Scene};
 use crate::skeleton::Effector;
@@ -245,13 +247,7 @@ impl FrameDecoder {
             None => canonical_rig(),
             Some(s) => client_rig(s, to_server, &limits, field)?,
         };
-        let clip = MotionClip {
-            fps: 30.0,
-            joint_names: names,
-            parents,
-            bind,
-            frames: vec![Vec::new()],
-        };
+        let clip = MotionClip::live(MODEL_FPS, names, parents, bind);
         // Client joint name → canonical joint name, as the CLI's `--joint SRC=CANONICAL`.
         let mut pairs: Vec<(&String, &String)> =
             skeleton.iter().flat_map(|s| &s.joint_map).collect();

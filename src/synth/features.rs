@@ -49,11 +49,11 @@ pub fn clip_features(clip: &Clip, scene: &Scene) -> Vec<FrameFeatures> {
     for i in 0..clip.len() {
         let g = clip.global(i);
         let root = Root::from_pose(&g);
-        rays.cast(scene, &root);
+        rays.sense_into(scene, &root);
         let contacts = ContactLabels::sense(scene, &g, h);
-        iiw.compute(&rays, &g, &root, &contacts, h);
-        voxel.sense(scene, &root);
-        cylinder.sense(scene, &root);
+        iiw.sense_into(&rays, &g, &root, &contacts, h);
+        voxel.sense_into(scene, &root);
+        cylinder.sense_into(scene, &root);
         let key = KeyPose::from_global(&g, &root);
         let prev_key = history.enter(&root, &key);
         condition.set_rays(&rays);

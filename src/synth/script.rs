@@ -957,7 +957,7 @@ fn reverse(p: &GroundPath) -> GroundPath {
 /// Whether a character at `at` with these headings, feet `stride` metres apart fore and aft
 /// (both ways round), keeps every contact sphere clear of furniture.
 fn clear_to_stand(scene: &Scene, skel: &Skeleton, at: Vec2, yaws: &[f32], stride: f32) -> bool {
-    let s = skel.height / 1.8;
+    let s = skel.scale();
     let strides: &[f32] = if stride > 0.0 { &[1.0, -1.0] } else { &[0.0] };
     yaws.iter()
         .flat_map(|&y| strides.iter().map(move |&k| (y, k)))

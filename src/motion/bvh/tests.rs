@@ -1,6 +1,7 @@
 use super::*;
-use crate::skeleton::JOINT_COUNT;
+use crate::skeleton::{JOINT_COUNT, Joint, Pose, Skeleton};
 use glam::EulerRot;
+use glam::{DQuat, Quat, Vec3};
 
 const SMALL: &str = "HIERARCHY
 ROOT Hips
@@ -413,7 +414,7 @@ fn euler_zxy_recomposes_including_gimbal_lock() {
         }
     }
     for q in qs {
-        let [z, x, y] = euler_zxy_degrees(q);
+        let [z, x, y] = crate::motion::euler::zxy_degrees(q);
         assert!((-90.0..=90.0).contains(&x));
         assert!(z.abs() <= 180.0 && y.abs() <= 180.0);
         let back = DQuat::from_rotation_z(z.to_radians())
@@ -510,6 +511,6 @@ fn write_canonical_rejects_bad_input() {
     assert!(write_canonical(&s, 30.0, &[p], Vec::new(), f32::NAN).is_err());
     p.rotations[Joint::LeftHand.index()] = Quat::from_xyzw(0.0, 0.0, 0.0, 0.0);
     let e = write_canonical(&s, 30.0, &[s.rest_pose(), p], Vec::new(), 100.0).unwrap_err();
-    assert_eq!(e.kind(), io::ErrorKind::InvalidInput);
+    assert_eq!(e.kind(), std::io::ErrorKind::InvalidInput);
     assert!(e.to_string().contains("frame 1, joint LeftHand"), "{e}");
 }

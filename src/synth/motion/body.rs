@@ -238,7 +238,7 @@ mod tests {
     use super::*;
 
     fn standing(skel: &Skeleton) -> BodyTargets {
-        let s = skel.height / 1.8;
+        let s = skel.scale();
         BodyTargets {
             hips: Vec3::new(0.0, 0.93 * s, 0.0),
             yaw: 0.0,
