@@ -4,7 +4,7 @@ lint:
   use:
     - STANDARD
   except:
-    # The service is named by DESIGN §5 (`interfacerays.v1.Retargeter`), not `...Service`.
+    # The service keeps its published name, `interfacerays.v1.Retargeter`, not `...Service`.
     - SERVICE_SUFFIX
 breaking:
   use:
