@@ -10,7 +10,7 @@ impl BvhFile {
     /// reads back to the same `f32`, so `parse(write(file)) == file`.
     ///
     /// `InvalidInput` errors: joints not in hierarchy order (each joint must follow its
-    /// parent's subtree so far, as [`parse`] produces them), more than 6 or repeated channels,
+    /// parent's subtree so far, as [`super::parse`] produces them), more than 6 or repeated channels,
     /// a row whose length is not [`BvhFile::channel_count`], non-finite numbers, or a
     /// Frame Time that is not positive.
     pub fn write<W: Write>(&self, w: W) -> io::Result<()> {
