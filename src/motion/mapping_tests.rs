@@ -870,18 +870,8 @@ fn maps_a_sparse_rig_without_neck_clavicles_or_wrists() {
     check(&Family {
         name: "sparse",
         prefix: "",
-        centre: &[
-            ("Hips", "", [0.0, 95.0, 0.0]),
-            ("Chest", "Hips", [0.0, 24.0, 0.0]),
-            ("Head", "Chest", [0.0, 40.0, 0.0]),
-        ],
-        left: &[
-            ("LeftArm", "Chest", [18.0, 24.0, 0.0]),
-            ("LeftForeArm", "LeftArm", [28.0, 0.0, 0.0]),
-            ("LeftUpLeg", "Hips", [9.0, -5.0, 0.0]),
-            ("LeftLeg", "LeftUpLeg", [0.0, -42.0, 0.0]),
-            ("LeftFoot", "LeftLeg", [0.0, -40.0, 0.0]),
-        ],
+        centre: SPARSE_CENTRE,
+        left: &SPARSE_LEFT,
         mirror: mirror_word,
         want: &[
             (Joint::Hips, "Hips"),
@@ -895,6 +885,57 @@ fn maps_a_sparse_rig_without_neck_clavicles_or_wrists() {
             (Joint::LeftFoot, "LeftFoot"),
         ],
     });
+}
+
+const SPARSE_CENTRE: &[Row] = &[
+    ("Hips", "", [0.0, 95.0, 0.0]),
+    ("Chest", "Hips", [0.0, 24.0, 0.0]),
+    ("Head", "Chest", [0.0, 40.0, 0.0]),
+];
+
+const SPARSE_LEFT: [Row; 5] = [
+    ("LeftArm", "Chest", [18.0, 24.0, 0.0]),
+    ("LeftForeArm", "LeftArm", [28.0, 0.0, 0.0]),
+    ("LeftUpLeg", "Hips", [9.0, -5.0, 0.0]),
+    ("LeftLeg", "LeftUpLeg", [0.0, -42.0, 0.0]),
+    ("LeftFoot", "LeftLeg", [0.0, -40.0, 0.0]),
+];
+
+/// A forearm with a joint below that no name calls a hand: the arm is not guessed to end at the
+/// forearm (the wrist would be lost); the user names the hand.
+#[test]
+fn a_hand_the_names_do_not_tell_is_named_by_an_override() {
+    let mut left = SPARSE_LEFT.to_vec();
+    left.push(("LeftPaw", "LeftForeArm", [26.0, 0.0, 0.0]));
+    let left: &'static [Row] = Box::leak(left.into_boxed_slice());
+    let family = Family {
+        name: "paws",
+        prefix: "",
+        centre: SPARSE_CENTRE,
+        left,
+        mirror: mirror_word,
+        want: &[],
+    };
+    let file = parse("paws.bvh", &family.rig().bvh()).unwrap();
+    let clip = MotionClip::from_bvh(&file, &BvhImport::CENTIMETRES);
+    let e = clip.joint_map(&Default::default()).unwrap_err();
+    assert_eq!(
+        e.missing,
+        ["LeftArm", "LeftForeArm", "RightArm", "RightForeArm"]
+    );
+    let named = clip
+        .overrides([("LeftPaw", "LeftHand"), ("RightPaw", "RightHand")])
+        .unwrap();
+    let map = clip.joint_map(&named).unwrap();
+    let paw = clip
+        .joint_names
+        .iter()
+        .position(|n| n == "LeftPaw")
+        .unwrap();
+    assert_eq!(
+        map.sources[Joint::LeftHand.index()],
+        JointSource::Mapped(paw)
+    );
 }
 
 /// The real DeepMimic walk (assets/real): on the canonical skeleton every frame keeps the

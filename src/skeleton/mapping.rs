@@ -88,6 +88,11 @@ impl Tree {
         })
     }
 
+    /// Whether a child of `i` passes `keep`.
+    fn has_child(&self, i: usize, keep: impl Fn(usize) -> bool) -> bool {
+        (0..self.len()).any(|c| self.parent[c] == Some(i) && keep(c))
+    }
+
     fn is_below(&self, i: usize, ancestor: usize) -> bool {
         self.up(i).skip(1).any(|a| a == ancestor)
     }
@@ -193,8 +198,9 @@ pub fn propose<S: AsRef<str>>(
     let on_spine = |i: usize| i == hips || spine.contains(&i);
     let limb = |i: usize| usable(i) && in_body(i) && !on_spine(i);
     let found = tree.pair(Part::Hand, limb);
-    let fore = tree.pair(Part::ForeArm, limb);
-    // A rig without wrists (DeepMimic) ends its arms at the forearm; the hand is derived.
+    // A rig without wrists (DeepMimic) ends its arms at the forearm; the hand is derived. A
+    // forearm with a joint below it has a hand the names did not tell: that stays missing.
+    let fore = tree.pair(Part::ForeArm, |i| limb(i) && !tree.has_child(i, usable));
     let ends =
         [(Joint::LeftHand, 0), (Joint::RightHand, 1)].map(|(j, s)| match get(j).or(found[s]) {
             Some(hand) => Some(ArmEnd::Hand(hand)),
