@@ -161,14 +161,8 @@ fn read_clip(a: &Args) -> anyhow::Result<ReadClip> {
     let (poses, map) = canonical_poses(&clip, &name, a)?;
     // Measured as the server measures a BVH or a gRPC skeleton, so all build one session.
     let height = crate::server::wire::bvh_height(&file, &import);
-    let correction = clip.rest_correction(&map);
     let fps = file.fps();
-    let rig = crate::motion::rig::SourceRig {
-        file,
-        import,
-        map,
-        correction,
-    };
+    let rig = crate::motion::rig::SourceRig::new(file, import, &clip, map);
     Ok((poses, fps, height, Some(rig)))
 }
 

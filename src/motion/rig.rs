@@ -36,6 +36,7 @@
 //! are. Pure: no I/O, write the result with [`BvhFile::write`].
 
 use super::bvh::{BvhFile, BvhImport, Channel};
+use super::clip::MotionClip;
 use crate::skeleton::{GlobalPose, JOINT_COUNT, Joint, JointMap, JointSource};
 use glam::{DMat3, DQuat, DVec3, Quat, Vec3};
 
@@ -93,6 +94,19 @@ pub struct SourceRig {
 }
 
 impl SourceRig {
+    /// The rig of `file` as read by `import` into `clip`, mapped by `map` (from
+    /// [`MotionClip::joint_map`]); the rest correction is the clip's own
+    /// ([`MotionClip::rest_correction`]), so writing back undoes exactly what reading did.
+    pub fn new(file: BvhFile, import: BvhImport, clip: &MotionClip, map: JointMap) -> SourceRig {
+        let correction = clip.rest_correction(&map);
+        SourceRig {
+            file,
+            import,
+            map,
+            correction,
+        }
+    }
+
     /// `poses` on this rig ([`onto_source_rig`]).
     pub fn write(&self, poses: &[GlobalPose], fps: f32) -> Result<BvhFile, RigError> {
         onto_source_rig(

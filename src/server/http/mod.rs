@@ -20,6 +20,7 @@ use super::input::{MAX_JOINTS, bvh_height, plausible_height};
 use super::layers;
 use crate::motion::bvh::{self, BvhImport};
 use crate::motion::clip::MotionClip;
+use crate::motion::rig::SourceRig;
 use crate::scene::import::Format;
 use crate::scene::{Label, Mesh};
 use crate::skeleton::{DEFAULT_HEIGHT, Pose, Skeleton};
@@ -323,7 +324,7 @@ struct ClipIn {
     fps: f32,
     height: Option<f32>,
     /// A BVH body's rig, to answer on.
-    rig: Option<crate::motion::rig::SourceRig>,
+    rig: Option<SourceRig>,
     from: ClipFormat,
 }
 
@@ -384,17 +385,13 @@ fn bvh_clip(text: &str, p: &RetargetParams) -> Result<ClipIn, ApiError> {
         .joint_map(&Default::default())
         .map_err(|e| ApiError::invalid("body", e.to_string()))?;
     // As the `retarget` CLI and a gRPC skeleton: measured from the bind pose unless given.
-    let correction = clip.rest_correction(&map);
+    let poses = clip.to_canonical_poses(&map);
+    let (fps, height) = (file.fps(), bvh_height(&file, &import));
     Ok(ClipIn {
-        poses: clip.to_canonical_poses(&map),
-        fps: file.fps(),
-        height: bvh_height(&file, &import),
-        rig: Some(crate::motion::rig::SourceRig {
-            file,
-            import,
-            map,
-            correction,
-        }),
+        poses,
+        fps,
+        height,
+        rig: Some(SourceRig::new(file, import, &clip, map)),
         from: ClipFormat::Bvh,
     })
 }
