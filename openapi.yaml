@@ -71,7 +71,8 @@ paths:
     post:
       tags: []
       summary: |-
-        Retarget a whole clip: JSON frames (the motion JSON format), BVH or a skinned GLB in; JSON,
+        Retarget a whole clip: JSON frames (the motion JSON format), BVH, a skinned GLB or an
+        animated FBX skeleton in; JSON,
         BVH or a skinned GLB with the target furniture out by `Accept` (`application/json`,
         default, `application/x-bvh` or `model/gltf-binary`).
       description: |-
@@ -181,13 +182,15 @@ paths:
         schema:
           type: boolean
       requestBody:
-        description: 'The source clip: motion JSON (canonical poses), a BVH file of any supported rig, or a skinned and animated GLB (docs/FORMATS.md)'
+        description: 'The source clip: motion JSON (canonical poses), a BVH file of any supported rig, a skinned and animated GLB, or an FBX file (ASCII or binary 7.x) with an animated skeleton, its units and axes from the file''s own settings (docs/FORMATS.md). `application/octet-stream` is read as a GLB or an FBX by the body''s magic (`glTF`, `Kaydara FBX Binary`, or an ASCII FBX''s `; FBX` header)'
         content:
           application/json:
             schema:
               $ref: '#/components/schemas/MotionJson'
+          application/octet-stream: {}
           application/x-bvh: {}
           model/gltf-binary: {}
+          model/vnd.fbx: {}
           text/plain: {}
         required: true
       responses:
@@ -290,14 +293,16 @@ paths:
           type: string
           pattern: ^(gltf|unity|unreal|GLTF|UNITY|UNREAL)$
       requestBody:
-        description: A GLB, a glTF with embedded buffers, an OBJ, or a mesh JSON document
+        description: 'A GLB, a glTF with embedded buffers, an OBJ, an FBX (ASCII or binary 7.x; units and axes from the file''s own settings, so `unit_scale` and `up_axis` other than 1 and `y` are refused), or a mesh JSON document. `application/octet-stream` (or no type) is read as the bytes show: the GLB magic, `Kaydara FBX Binary` or an ASCII FBX''s `; FBX` header, a JSON object, an OBJ statement'
         content:
           application/json:
             schema:
               $ref: '#/components/schemas/MeshDocument'
+          application/octet-stream: {}
           model/gltf+json: {}
           model/gltf-binary: {}
           model/obj: {}
+          model/vnd.fbx: {}
         required: true
       responses:
         '200':

@@ -1611,3 +1611,132 @@ async fn a_slow_reader_gets_every_answer_in_order_and_slows_no_other_stream() {
         "the other stream waited {other_took:?}"
     );
 }
+
+/// A committed FBX file (tests/data/).
+fn fbx_sample(name: &str) -> Vec<u8> {
+    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("tests/data")
+        .join(name);
+    std::fs::read(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// The problem document of a 400 answer naming `field`; its detail.
+async fn problem_detail(r: reqwest::Response, field: &str) -> String {
+    let url = r.url().to_string();
+    assert_eq!(r.status(), 400, "{url}");
+    let p: serde_json::Value = r.json().await.unwrap();
+    assert_eq!(p["field"], field, "{url}: {p}");
+    p["detail"].as_str().unwrap_or_default().to_string()
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn fbx_scenes_over_rest_by_type_or_by_their_header() {
+    let server = Server::start(&[]);
+    let h = &server.http;
+    // Binary FBX 7.x from Blender (a 2 m cube), as the chair.
+    let blender = fbx_sample("ufbx/blender_default.fbx");
+    let put = |ct: &'static str, bytes: Vec<u8>, query: &'static str| {
+        post(format!("{h}/v1/scenes{query}"), ct, bytes, None)
+    };
+    let r = put("model/vnd.fbx", blender.clone(), "?label=chair").await;
+    assert_eq!(r.status(), 201, "{:?}", r.text().await);
+    let v: serde_json::Value = r.json().await.unwrap();
+    let id = v["id"].as_str().unwrap().to_string();
+    assert_eq!(v["scene"]["meshes"], 1, "{v}");
+    assert_eq!(v["scene"]["triangles"], 12, "{v}");
+    // Untyped, the header says FBX: the same scene.
+    let r = put("application/octet-stream", blender.clone(), "?label=chair").await;
+    assert_eq!(r.status(), 200, "{:?}", r.text().await);
+    let v: serde_json::Value = r.json().await.unwrap();
+    assert_eq!(v["id"], id.as_str());
+    // Its units and axes are its own: other ones are refused, not ignored; the defaults pass.
+    let r = put(
+        "model/vnd.fbx",
+        blender.clone(),
+        "?label=chair&unit_scale=0.01",
+    )
+    .await;
+    assert!(problem_detail(r, "unit_scale").await.contains("FBX"));
+    let r = put(
+        "application/octet-stream",
+        blender.clone(),
+        "?label=chair&up_axis=z",
+    )
+    .await;
+    assert!(problem_detail(r, "up_axis").await.contains("FBX"));
+    let r = put(
+        "model/vnd.fbx",
+        blender.clone(),
+        "?label=chair&unit_scale=1&up_axis=Y",
+    )
+    .await;
+    assert_eq!(r.status(), 200, "{:?}", r.text().await);
+    // ASCII FBX from Maya (`; FBX` header), in centimetres: a 1 cm cube.
+    let maya = fbx_sample("ufbx/cube_anim.fbx");
+    let r = put("application/octet-stream", maya.clone(), "?label=desk").await;
+    assert_eq!(r.status(), 201, "{:?}", r.text().await);
+    // Without a label, the error names the node; truncated or not FBX, the body.
+    let detail = problem_detail(put("model/vnd.fbx", maya, "").await, "body").await;
+    assert!(detail.contains("pCube1"), "{detail}");
+    let detail = problem_detail(
+        put("model/vnd.fbx", blender[..9000].to_vec(), "?label=chair").await,
+        "body",
+    )
+    .await;
+    assert!(detail.contains("FBX"), "{detail}");
+    let detail = problem_detail(
+        put("model/vnd.fbx", b"not an fbx".to_vec(), "?label=chair").await,
+        "body",
+    )
+    .await;
+    assert!(detail.contains("FBX"), "{detail}");
+}
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn fbx_clips_over_rest_by_type_or_by_their_header() {
+    let f = fixtures();
+    let server = Server::start(&[]);
+    let h = &server.http;
+    let source = rest_scene(h, &f.source_glb).await;
+    let target = rest_scene(h, &f.target_glb).await;
+    let url = format!("{h}/v1/retarget?source={source}&target={target}");
+    // The canonical skeleton in centimetres, Z up (binary FBX 7.4): over 1 s at 30 FPS the
+    // hips move 50 cm to the left and the left arm turns down.
+    let rig = fbx_sample("fbx/rig_z_up.bin.fbx");
+    let mut answers = Vec::new();
+    for ct in ["model/vnd.fbx", "application/octet-stream"] {
+        let r = post(url.clone(), ct, rig.clone(), None).await;
+        assert_eq!(r.status(), 200, "{ct}: {:?}", r.text().await);
+        let clip = interfacerays::motion::json::read(&r.text().await.unwrap()).unwrap();
+        assert_eq!(clip.fps, 30.0, "{ct}");
+        assert_eq!(clip.poses.len(), 31, "{ct}");
+        // Metres and Y up: the pelvis stands about a metre high and moves sideways, not up.
+        let (first, last) = (clip.poses[0].hips, clip.poses[30].hips);
+        assert!((0.7..1.2).contains(&first.y), "{ct}: hips at {first}");
+        assert!((last.y - first.y).abs() < 0.1, "{ct}: {first} → {last}");
+        assert!(
+            ((last - first).length() - 0.5).abs() < 0.1,
+            "{ct}: {first} → {last}"
+        );
+        answers.push(clip.poses);
+    }
+    assert_eq!(answers[0], answers[1], "typed and untyped answers differ");
+    // An animated mesh without a skeleton, a truncated file, and bytes that are no FBX.
+    let post_clip = |ct: &'static str, body: Vec<u8>| post(url.clone(), ct, body, None);
+    let cube = fbx_sample("ufbx/cube_anim.fbx");
+    let detail = problem_detail(post_clip("application/octet-stream", cube).await, "body").await;
+    assert!(detail.starts_with("body: "), "{detail}");
+    assert!(detail.contains("skeleton"), "{detail}");
+    let cut = rig[..rig.len() / 2].to_vec();
+    let detail = problem_detail(post_clip("model/vnd.fbx", cut).await, "body").await;
+    assert!(detail.starts_with("body: "), "{detail}");
+    let detail = problem_detail(
+        post_clip("application/octet-stream", b"\x00\x01junk".to_vec()).await,
+        "body",
+    )
+    .await;
+    assert!(detail.contains("FBX"), "{detail}");
+    // The server is still healthy.
+    let r = reqwest::get(format!("{h}/readyz")).await.unwrap();
+    assert_eq!(r.status(), 200);
+}

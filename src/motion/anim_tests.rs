@@ -750,3 +750,27 @@ fn fbx_furniture_scenes_from_the_public_samples() {
         "{e}"
     );
 }
+
+/// `tests/data/fbx/rig_z_up.bin.fbx`, the REST tests' FBX clip (tests/server.rs), is what
+/// [`fbx_skeleton`] writes as binary FBX with Z up; regenerate with
+/// `IR_UPDATE_FBX=1 cargo test --lib committed_fbx_rig_is_the_writers`.
+#[test]
+fn committed_fbx_rig_is_the_writers() {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/data/fbx/rig_z_up.bin.fbx");
+    let bytes = binary(&fbx_skeleton(true));
+    if std::env::var_os("IR_UPDATE_FBX").is_some() {
+        std::fs::create_dir_all(path.parent().unwrap()).unwrap();
+        std::fs::write(&path, &bytes).unwrap();
+    }
+    let on_disk = std::fs::read(&path).unwrap_or_default();
+    assert!(
+        on_disk == bytes,
+        "{} is not what fbx_skeleton(true) writes: regenerate it",
+        path.display()
+    );
+    check_fbx_clip(
+        &fbx_in::read("rig_z_up.bin.fbx", &on_disk).unwrap(),
+        "committed",
+    );
+}

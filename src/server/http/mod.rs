@@ -162,7 +162,7 @@ fn scene_upload(headers: &HeaderMap, p: &SceneParams, body: Bytes) -> Result<Upl
     if body.is_empty() {
         return Err(ApiError::invalid(
             "body",
-            "empty: send a GLB, glTF, OBJ or mesh JSON document",
+            "empty: send a GLB, glTF, OBJ, FBX or mesh JSON document",
         ));
     }
     let coords = p
@@ -178,6 +178,7 @@ fn scene_upload(headers: &HeaderMap, p: &SceneParams, body: Bytes) -> Result<Upl
         "model/gltf-binary" => Some(Format::Glb),
         "model/gltf+json" => Some(Format::Gltf),
         "model/obj" | "text/plain" => Some(Format::Obj),
+        FBX_TYPE => Some(Format::Fbx),
         "application/json" => {
             let v: serde_json::Value = serde_json::from_slice(&body)
                 .map_err(|e| ApiError::invalid("body", format!("not valid JSON: {e}")))?;
@@ -222,7 +223,7 @@ fn scene_upload(headers: &HeaderMap, p: &SceneParams, body: Bytes) -> Result<Upl
             return Err(ApiError::invalid(
                 "content-type",
                 format!(
-                    "'{other}' is not a scene type: use model/gltf-binary, model/gltf+json, model/obj or application/json"
+                    "'{other}' is not a scene type: use model/gltf-binary, model/gltf+json, model/obj, model/vnd.fbx or application/json"
                 ),
             ));
         }
@@ -237,11 +238,36 @@ fn scene_upload(headers: &HeaderMap, p: &SceneParams, body: Bytes) -> Result<Upl
             ),
         ));
     }
+    if format.or_else(|| Format::sniff(&body)) == Some(Format::Fbx) {
+        fbx_in_its_own_units(p)?;
+    }
     Ok(Upload::File {
         bytes: body,
         format,
         options,
     })
+}
+
+/// An FBX file carries its units and axes (`GlobalSettings`, converted by ufbx): a
+/// `unit_scale` or `up_axis` other than the defaults would be ignored, so it is refused.
+fn fbx_in_its_own_units(p: &SceneParams) -> Result<(), ApiError> {
+    let own = "an FBX file is read in its own units and axes (its GlobalSettings)";
+    if p.unit_scale.is_some_and(|s| s != 1.0) {
+        return Err(ApiError::invalid(
+            "unit_scale",
+            format!("{own}: leave unit_scale at 1"),
+        ));
+    }
+    if p.up_axis
+        .as_deref()
+        .is_some_and(|a| !a.eq_ignore_ascii_case("y"))
+    {
+        return Err(ApiError::invalid(
+            "up_axis",
+            format!("{own}: leave up_axis at y"),
+        ));
+    }
+    Ok(())
 }
 
 /// Upload a furniture scene (idempotent: the same furniture always gets the same id).
@@ -250,11 +276,13 @@ fn scene_upload(headers: &HeaderMap, p: &SceneParams, body: Bytes) -> Result<Upl
     path = "/v1/scenes",
     params(SceneParams),
     request_body(
-        description = "A GLB, a glTF with embedded buffers, an OBJ, or a mesh JSON document",
+        description = "A GLB, a glTF with embedded buffers, an OBJ, an FBX (ASCII or binary 7.x; units and axes from the file's own settings, so `unit_scale` and `up_axis` other than 1 and `y` are refused), or a mesh JSON document. `application/octet-stream` (or no type) is read as the bytes show: the GLB magic, `Kaydara FBX Binary` or an ASCII FBX's `; FBX` header, a JSON object, an OBJ statement",
         content(
             ("model/gltf-binary"),
             ("model/gltf+json"),
             ("model/obj"),
+            ("model/vnd.fbx"),
+            ("application/octet-stream"),
             (MeshDocument = "application/json"),
         )
     ),
@@ -333,13 +361,41 @@ enum ClipFormat {
     Json,
     Bvh,
     Gltf,
+    Fbx,
 }
+
+/// The media type of an FBX body, clip or scene. FBX has no registered type; this one follows
+/// the `model/` tree's vendor form. `application/octet-stream` or no type works too: the body's
+/// own header says it is FBX.
+const FBX_TYPE: &str = "model/vnd.fbx";
 
 /// A skinned, animated glTF/GLB body (`motion::gltf_in`), mapped onto the canonical skeleton as
 /// a BVH body is; the height is measured from its bind pose.
 fn gltf_clip(bytes: &[u8]) -> Result<ClipIn, ApiError> {
-    let clip = crate::motion::gltf_in::read("body", bytes)
-        .map_err(|e| ApiError::invalid("body", e.to_string()))?;
+    anim_clip(
+        crate::motion::gltf_in::read("body", bytes),
+        ClipFormat::Gltf,
+    )
+}
+
+/// An animated FBX skeleton, ASCII or binary (`motion::fbx_in`: units and axes from the file's
+/// own settings), mapped and measured as a glTF body.
+fn fbx_clip(bytes: &[u8]) -> Result<ClipIn, ApiError> {
+    anim_clip(crate::motion::fbx_in::read("body", bytes), ClipFormat::Fbx)
+}
+
+/// Whether the body begins as an FBX file does (`Kaydara FBX Binary`, or an ASCII file's
+/// `; FBX` header comment), as the scene importer sniffs it.
+fn is_fbx(bytes: &[u8]) -> bool {
+    Format::sniff(bytes) == Some(Format::Fbx)
+}
+
+/// An animation file's clip (errors already name `body`) on the canonical skeleton.
+fn anim_clip(
+    clip: Result<MotionClip, crate::motion::anim_file::AnimFileError>,
+    from: ClipFormat,
+) -> Result<ClipIn, ApiError> {
+    let clip = clip.map_err(|e| ApiError::invalid("body", e.to_string()))?;
     let map = clip
         .joint_map(&Default::default())
         .map_err(|e| ApiError::invalid("body", format!("body: {e}")))?;
@@ -348,7 +404,7 @@ fn gltf_clip(bytes: &[u8]) -> Result<ClipIn, ApiError> {
         fps: clip.fps,
         height: plausible_height(clip.bind_height()),
         rig: None,
-        from: ClipFormat::Gltf,
+        from,
     })
 }
 
@@ -543,7 +599,8 @@ fn wants_bvh(headers: &HeaderMap) -> bool {
 
 const BVH_TYPE: &str = "application/x-bvh";
 
-/// Retarget a whole clip: JSON frames (the motion JSON format), BVH or a skinned GLB in; JSON,
+/// Retarget a whole clip: JSON frames (the motion JSON format), BVH, a skinned GLB or an
+/// animated FBX skeleton in; JSON,
 /// BVH or a skinned GLB with the target furniture out by `Accept` (`application/json`,
 /// default, `application/x-bvh` or `model/gltf-binary`).
 ///
@@ -556,8 +613,8 @@ const BVH_TYPE: &str = "application/x-bvh";
     path = "/v1/retarget",
     params(RetargetParams),
     request_body(
-        description = "The source clip: motion JSON (canonical poses), a BVH file of any supported rig, or a skinned and animated GLB (docs/FORMATS.md)",
-        content((MotionJson = "application/json"), ("application/x-bvh"), ("text/plain"), ("model/gltf-binary"))
+        description = "The source clip: motion JSON (canonical poses), a BVH file of any supported rig, a skinned and animated GLB, or an FBX file (ASCII or binary 7.x) with an animated skeleton, its units and axes from the file's own settings (docs/FORMATS.md). `application/octet-stream` is read as a GLB or an FBX by the body's magic (`glTF`, `Kaydara FBX Binary`, or an ASCII FBX's `; FBX` header)",
+        content((MotionJson = "application/json"), ("application/x-bvh"), ("text/plain"), ("model/gltf-binary"), ("model/vnd.fbx"), ("application/octet-stream"))
     ),
     responses(
         (status = 200, description = "The retargeted clip, one frame per input frame: BVH on the body's own rig (`rig=input`, the default for a BVH body) or on the canonical skeleton; JSON, or a skinned GLB with the target furniture, on the canonical skeleton",
@@ -587,7 +644,16 @@ async fn retarget(
         let text = || utf8.map_err(|_| ApiError::invalid("body", "not UTF-8 text"));
         let clip = match ct.as_str() {
             "model/gltf-binary" | "model/gltf+json" => gltf_clip(&body)?,
-            "" if body.starts_with(b"glTF") => gltf_clip(&body)?,
+            FBX_TYPE => fbx_clip(&body)?,
+            "" | "application/octet-stream" if body.starts_with(b"glTF") => gltf_clip(&body)?,
+            "" | "application/octet-stream" if is_fbx(&body) => fbx_clip(&body)?,
+            "application/octet-stream" => {
+                return Err(ApiError::invalid(
+                    "body",
+                    "application/octet-stream: neither a GLB (`glTF` magic) nor an FBX \
+                     (`Kaydara FBX Binary` magic or `; FBX` header); name the type",
+                ));
+            }
             "application/json" => json_clip(text()?)?,
             "application/x-bvh" | "text/plain" | "model/bvh" => bvh_clip(text()?, &p)?,
             "" if text()?.trim_start().starts_with("HIERARCHY") => bvh_clip(text()?, &p)?,
@@ -596,8 +662,8 @@ async fn retarget(
                 return Err(ApiError::invalid(
                     "content-type",
                     format!(
-                        "'{other}': send application/json (motion JSON), application/x-bvh or \
-                         model/gltf-binary"
+                        "'{other}': send application/json (motion JSON), application/x-bvh, \
+                         model/gltf-binary or model/vnd.fbx"
                     ),
                 ));
             }
@@ -651,7 +717,7 @@ async fn retarget(
         st.cfg.motion_limits.poses(&clip.poses).map_err(|e| {
             let field = match clip.from {
                 ClipFormat::Json => format!("frames[{}].{}", e.frame, e.field),
-                ClipFormat::Bvh | ClipFormat::Gltf => "body".to_string(),
+                ClipFormat::Bvh | ClipFormat::Gltf | ClipFormat::Fbx => "body".to_string(),
             };
             ApiError::invalid(field, e.to_string())
         })?;
