@@ -1740,3 +1740,67 @@ async fn fbx_clips_over_rest_by_type_or_by_their_header() {
     let r = reqwest::get(format!("{h}/readyz")).await.unwrap();
     assert_eq!(r.status(), 200);
 }
+
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn annotated_answers_carry_the_target_rays_coloured_by_iiw() {
+    let f = fixtures();
+    let server = Server::start(&[]);
+    let h = &server.http;
+    let source = rest_scene(h, &f.source_glb).await;
+    let target = rest_scene(h, &f.target_glb).await;
+    let url = format!("{h}/v1/retarget?source={source}&target={target}&annotate=true");
+    let r = post(
+        url,
+        "application/json",
+        f.clip_json.clone().into_bytes(),
+        None,
+    )
+    .await;
+    assert_eq!(r.status(), 200, "{:?}", r.text().await);
+    let v: serde_json::Value = r.json().await.unwrap();
+    // The test models have an IIW generator.
+    assert_eq!(v["rays_iiw"], "generated", "{}", v["rays_iiw"]);
+    let frames = v["frames"].as_array().unwrap();
+    let (mut seat_rays, mut seated) = (0usize, 0usize);
+    for (i, fr) in frames.iter().enumerate() {
+        let rays = &fr["rays"];
+        let points = rays["points"].as_array().expect("points");
+        let iiw = rays["iiw"].as_array().expect("iiw");
+        let effector = rays["effector"].as_array().expect("effector");
+        assert!(
+            !points.is_empty() && points.len() <= 540,
+            "frame {i}: {} rays",
+            points.len()
+        );
+        assert_eq!(iiw.len(), points.len(), "frame {i}");
+        assert_eq!(effector.len(), points.len(), "frame {i}");
+        for ((p, w), e) in points.iter().zip(iiw).zip(effector) {
+            let p: [f64; 3] = serde_json::from_value(p.clone()).unwrap();
+            // Millimetres: three decimals at most.
+            for c in p {
+                assert!(
+                    ((c * 1000.0).round() - c * 1000.0).abs() < 1e-6,
+                    "frame {i}: {p:?}"
+                );
+                assert!(c.abs() < 20.0, "frame {i}: {p:?}");
+            }
+            let w = w.as_f64().unwrap();
+            assert!((0.0..=1.0).contains(&w), "frame {i}: {w}");
+            assert!(e.as_u64().unwrap() < 6, "frame {i}: {e}");
+        }
+        // Seated on the target chair: some ray on it serves the base, strongly.
+        if base_label(fr, "remapped_contacts") == "chair" {
+            seated += 1;
+            let base = iiw
+                .iter()
+                .zip(effector)
+                .any(|(w, e)| e == 0 && w.as_f64().unwrap() > 0.3);
+            seat_rays += usize::from(base);
+        }
+    }
+    assert!(seated > 0);
+    assert!(
+        seat_rays * 10 >= seated * 9,
+        "{seat_rays} of {seated} seated frames weight the seat for the base"
+    );
+}

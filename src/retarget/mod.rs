@@ -152,6 +152,18 @@ pub fn retarget_clip(
     g: &dyn Generator,
     mut progress: impl FnMut(usize, usize),
 ) -> Result<Vec<StepOutput>, RetargetError> {
+    let total = poses.len();
+    retarget_clip_observed(cfg, poses, g, |_, o| progress(o.index as usize + 1, total))
+}
+
+/// [`retarget_clip`], calling `observe` after each frame with the session and the frame's
+/// answer (to read what the session sensed, e.g. [`Session::target_iiw`]).
+pub fn retarget_clip_observed(
+    cfg: SessionConfig,
+    poses: &[Pose],
+    g: &dyn Generator,
+    mut observe: impl FnMut(&Session, &StepOutput),
+) -> Result<Vec<StepOutput>, RetargetError> {
     if poses.is_empty() {
         return Err(RetargetError::Clip("has no frames".into()));
     }
@@ -171,8 +183,9 @@ pub fn retarget_clip(
     let mut s = Session::new(cfg, g.info())?;
     let mut out = Vec::with_capacity(poses.len());
     for p in poses {
-        out.push(s.step(p, g)?);
-        progress(out.len(), poses.len());
+        let o = s.step(p, g)?;
+        observe(&s, &o);
+        out.push(o);
     }
     Ok(out)
 }

@@ -479,6 +479,15 @@ impl Session {
         self.ticks.get(i).copied()
     }
 
+    /// What the network saw and said on the last model tick, for display (paper Fig. 5): the
+    /// target scene's InterFaceRays (in that tick's [`StepOutput::root`] frame) and the IIW
+    /// generator's Ê^IIW for them (540 × 6, ray-major, columns in `Effector` order; empty for
+    /// a variant without an IIW generator, or when the ticks ran outside [`Session::step`]).
+    pub fn target_iiw(&self) -> (&InterFaceRays, &[f32]) {
+        let iiw = self.generated.first().map_or(&[][..], |g| g.iiw.as_slice());
+        (&self.target_rays, iiw)
+    }
+
     /// The answer to the last pushed frame, once its ticks are finished.
     pub fn answer(&self) -> Result<StepOutput, RetargetError> {
         self.clock

@@ -201,16 +201,31 @@ pub async fn run_clip(
     cfg: SessionConfig,
     poses: Vec<Pose>,
 ) -> Result<Vec<StepOutput>, EngineError> {
+    Ok(run_clip_observed(st, cfg, poses, |_, _| ()).await?.0)
+}
+
+/// [`run_clip`], and per frame what `look` reads off the session after the frame
+/// (`retarget::retarget_clip_observed`).
+pub async fn run_clip_observed<T: Send + 'static>(
+    st: &AppState,
+    cfg: SessionConfig,
+    poses: Vec<Pose>,
+    look: impl Fn(&crate::retarget::Session, &StepOutput) -> T + Send + 'static,
+) -> Result<(Vec<StepOutput>, Vec<T>), EngineError> {
     let generator = st.engine.batched();
-    let out = tokio::task::spawn_blocking(move || {
-        crate::retarget::retarget_clip(cfg, &poses, &generator, |_, _| {})
+    let (out, seen) = tokio::task::spawn_blocking(move || {
+        let mut seen = Vec::with_capacity(poses.len());
+        crate::retarget::retarget_clip_observed(cfg, &poses, &generator, |s, o| {
+            seen.push(look(s, o))
+        })
+        .map(|out| (out, seen))
     })
     .await
     .map_err(|e| EngineError::Internal(format!("clip task failed: {e}")))??;
     for o in &out {
         st.record_frame("clip", &FrameTimes::of(o));
     }
-    Ok(out)
+    Ok((out, seen))
 }
 
 /// TCP_NODELAY on an accepted socket: a stream's small frames go out at once instead of

@@ -8,6 +8,7 @@
 //! to HTTP errors, [`serve`] the listener. Nothing here reads or builds a gRPC wire type.
 
 pub mod errors;
+pub mod rays;
 pub mod request;
 pub mod serve;
 
@@ -729,7 +730,11 @@ async fn retarget(
         let height = cfg.height;
         let warning =
             crate::retarget::seat_warning(&crate::retarget::seated_without_seat(&cfg, &clip.poses));
-        let out = super::run_clip(&st, cfg, clip.poses)
+        // The rays are read off the session only when the answer carries them.
+        let look = move |s: &crate::retarget::Session, o: &crate::retarget::StepOutput| {
+            annotate.then(|| rays::FrameRays::of(s, o, height))
+        };
+        let (out, frame_rays) = super::run_clip_observed(&st, cfg, clip.poses, look)
             .await
             .map_err(errors::engine)?;
         let poses: Vec<Pose> = out.iter().map(|o| o.pose).collect();
@@ -761,7 +766,8 @@ async fn retarget(
             crate::motion::json::write(&skeleton, fps, &poses, &mut buf)
                 .map_err(|e| ApiError::internal(format!("writing JSON: {e}")))?;
             if annotate {
-                buf = annotated(&buf, &out, &target_scene, fps, height)?;
+                let frame_rays: Vec<_> = frame_rays.into_iter().flatten().collect();
+                buf = annotated(&buf, &out, &frame_rays, &target_scene, fps, height)?;
             }
             "application/json"
         };
@@ -782,10 +788,13 @@ async fn retarget(
 }
 
 /// A JSON answer with `annotate=true`: each frame of the motion JSON `clip` gains the contacts
-/// (named as in gRPC's `RetargetedFrame`) and `eval::metrics::frame_metrics` on `target`.
+/// (named as in gRPC's `RetargetedFrame`), `eval::metrics::frame_metrics` on `target` and the
+/// target InterFaceRays with their IIW (`rays`); the clip, `rays_iiw`, where the weights came
+/// from.
 fn annotated(
     clip: &[u8],
     out: &[crate::retarget::StepOutput],
+    frame_rays: &[rays::FrameRays],
     target: &crate::scene::Scene,
     fps: f32,
     height: f32,
@@ -796,11 +805,14 @@ fn annotated(
     let globals: Vec<_> = out.iter().map(|o| o.global).collect();
     let expected: Vec<_> = out.iter().map(|o| o.remapped).collect();
     let metrics = crate::eval::metrics::frame_metrics(target, &globals, &expected, fps, height);
+    if let Some(r) = frame_rays.first() {
+        v["rays_iiw"] = r.source.name().into();
+    }
     let frames = v["frames"]
         .as_array_mut()
-        .filter(|f| f.len() == out.len())
+        .filter(|f| f.len() == out.len() && frame_rays.len() == out.len())
         .ok_or_else(|| internal("frames do not match the clip".into()))?;
-    for ((frame, o), m) in frames.iter_mut().zip(out).zip(&metrics) {
+    for (((frame, o), m), r) in frames.iter_mut().zip(out).zip(&metrics).zip(frame_rays) {
         let f = frame
             .as_object_mut()
             .ok_or_else(|| internal("a frame is not an object".into()))?;
@@ -815,6 +827,7 @@ fn annotated(
                 "broken_interaction": m.broken_interaction,
             }),
         );
+        f.insert("rays".into(), r.to_json());
     }
     serde_json::to_vec(&v).map_err(|e| internal(e.to_string()))
 }

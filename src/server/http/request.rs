@@ -157,8 +157,16 @@ pub struct RetargetParams {
     /// `foot_sliding` (toes sliding into this frame, 0 to 2: FS's count), `slide_speed` (fastest
     /// horizontal speed of a toe on the ground, m/s), `penetration` (deepest contact sphere
     /// inside target furniture, metres) and `broken_interaction` (BI of this frame), as
-    /// docs/EVAL.md "Metrics" defines them. Default false: the answer is then a motion JSON clip
-    /// that `POST /v1/retarget` reads back (it refuses these extra fields).
+    /// docs/EVAL.md "Metrics" defines them; and `rays`, the target scene's InterFaceRays as the
+    /// paper's Fig. 5 draws them: only the rays that hit (at most 540), `points` (world
+    /// `[x, y, z]`, metres, rounded to the millimetre), `iiw` (per ray the largest of its six
+    /// weights, 0 to 1, rounded to 0.01) and `effector` (the index of that weight's effector:
+    /// 0 base, 1 spine, 2 right hand, 3 left hand, 4 right foot, 5 left foot), at most about
+    /// 17 kB of JSON per frame (4 to 6 kB for the 140 to 220 hits of the viewer's examples).
+    /// The clip's `rays_iiw` says whose weights: `generated` (the IIW generator's Ê^IIW) or
+    /// `eq3` (Eq. 3 on the answer's pose, for a model without an IIW generator). The rays are
+    /// those of the model tick the frame was answered from, cast from its root. Default false: the answer is then a motion JSON clip that `POST /v1/retarget`
+    /// reads back (it refuses these extra fields).
     pub annotate: Option<bool>,
 }
 
