@@ -12,8 +12,8 @@ export const MEDIA = {
   glb: 'model/gltf-binary',
   gltf: 'model/gltf+json',
   obj: 'model/obj',
-  // An FBX scene goes up untyped: the server recognises it by its header (docs/FORMATS.md).
-  fbx: 'application/octet-stream',
+  // FBX has no registered type; the server takes this one, clip or scene (openapi.yaml).
+  fbx: 'model/vnd.fbx',
 };
 
 /// A failed call: what was asked, the status and the server's problem document (RFC 9457).
@@ -100,12 +100,12 @@ export function sceneType(name) {
   return type;
 }
 
-/// The clip kind and media type by file name (BVH, motion JSON, skinned glTF/GLB).
+/// The clip kind and media type by file name (BVH, motion JSON, skinned glTF/GLB, FBX).
 export function clipKind(name) {
   const ext = extension(name);
-  const kind = { bvh: 'bvh', json: 'json', glb: 'glb', gltf: 'gltf' }[ext];
+  const kind = { bvh: 'bvh', json: 'json', glb: 'glb', gltf: 'gltf', fbx: 'fbx' }[ext];
   if (!kind) {
-    throw new Error(`${name}: a clip is .bvh, motion .json or a skinned .glb/.gltf (the REST API takes no ${ext ? `.${ext}` : 'other'} clips)`);
+    throw new Error(`${name}: a clip is .bvh, motion .json, a skinned .glb/.gltf or an animated .fbx (the REST API takes no ${ext ? `.${ext}` : 'other'} clips)`);
   }
   return { kind, type: MEDIA[kind] };
 }

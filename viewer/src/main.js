@@ -1,6 +1,7 @@
 // The viewer page (docs/VIEWER.md): uploads two scenes, retargets a clip through the REST API
 // (the answer as motion JSON and as a skinned GLB), and plays the source and the result side
-// by side with the furniture, the contact spheres and a per-frame strip.
+// by side with the furniture, the contact spheres, the target's InterFaceRays coloured by IIW
+// and a per-frame strip.
 import * as THREE from 'three';
 import { GLTFLoader } from 'three/addons/loaders/GLTFLoader.js';
 import { OBJLoader } from 'three/addons/loaders/OBJLoader.js';
@@ -9,6 +10,7 @@ import { View, meshDocument, paint, sideBox, toServerFrame } from './view.js';
 import { Figure, bvhSource, gltfSource, jsonSource, poseCanonical } from './figure.js';
 import { ContactSpheres, EFFECTORS, EFFECTOR_NAMES } from './contacts.js';
 import { Strip } from './strip.js';
+import { RayPoints } from './rays.js';
 
 // Bundled examples (assets/viewer/examples/; docs/VIEWER.md says how they were made).
 const EXAMPLES = [
@@ -107,7 +109,8 @@ async function retarget(input) {
     ...(clip.kind === 'bvh' ? input.bvh : {}),
   };
   status(`Retargeting ${input.clip.name}…`);
-  // `annotate`: per frame the model's contact labels and the metrics (JSON answers only).
+  // `annotate`: per frame the model's contact labels, the metrics and the target's rays with
+  // their IIW (JSON answers only).
   const [json, glb] = await Promise.all([
     api.retarget(clip, { ...params, annotate: 'true' }, 'json'), api.retarget(clip, params, 'glb'),
   ]);
@@ -158,7 +161,10 @@ function resultSide(motion, gltf) {
   const hips = joints.get('Hips');
   const spheres = new ContactSpheres(joints, motion.height, furniture, view.result);
   view.result.add(spheres.group);
-  return { nodes, hips, joints, spheres, furniture };
+  const rays = new RayPoints();
+  rays.mesh.visible = $('rays').checked;
+  view.result.add(rays.mesh);
+  return { nodes, hips, joints, spheres, furniture, rays };
 }
 
 /// The source side as the page reads the files: the scene (not an FBX one: `notes` says so)
@@ -179,6 +185,8 @@ async function sourceSide(r, canonicalHips, notes) {
     character = bvhSource(text(), input.bvh.bvh_unit, input.bvh.bvh_up, DEFAULT_HEIGHT);
   } else if (clip.kind === 'json') {
     character = jsonSource(JSON.parse(text()), canonicalHips);
+  } else if (clip.kind === 'fbx') {
+    throw new Error('the page draws no FBX (the server reads it)');
   } else {
     character = gltfSource(await new GLTFLoader().parseAsync(input.clip.bytes.slice(0), ''));
     paint(character.root, SOURCE_COLOUR);
@@ -270,6 +278,7 @@ function setFrame(i) {
   $('contacts').textContent = names.length ? names.join(', ') : 'none';
   $('contacts').dataset.labels = JSON.stringify(touching);
   $('contacts').title = labels ? 'what the model was asked to touch (the answer\'s remapped_contacts)' : 'the page\'s own check';
+  showRays(f);
   const m = f.metrics;
   $('metrics').textContent = m
     ? `FS ${m.foot_sliding} · ${m.slide_speed.toFixed(2)} m/s · pen. ${(m.penetration * 100).toFixed(1)} cm · BI ${m.broken_interaction ? 'broken' : 'ok'}`
@@ -278,6 +287,17 @@ function setFrame(i) {
   $('metrics').title = 'sliding toes, fastest grounded toe, deepest contact sphere in furniture, broken interaction (eval::metrics)';
   $('scrub').value = String(i);
   strip.draw(i);
+}
+
+/// The frame's InterFaceRays in the view and their count in the timeline.
+function showRays(f) {
+  const r = run.result.rays.show(f);
+  const info = $('ray-info');
+  const top = r.strongest ? `; the strongest ${r.strongest.w.toFixed(2)}, ${EFFECTOR_NAMES[r.strongest.effector]}` : '';
+  info.textContent = f.rays ? `${r.drawn} hits · ${r.weighted} weighted` : '–';
+  info.dataset.drawn = String(r.drawn);
+  info.dataset.weighted = String(r.weighted);
+  info.title = `the target's InterFaceRays that hit (frames[i].rays), coloured by their largest IIW (${run.motion.rays_iiw ?? 'none'})${top}`;
 }
 
 function play() {
@@ -330,6 +350,9 @@ $('run-files').addEventListener('click', () => start(fileInput));
 $('cancel').addEventListener('click', () => api.cancelAll());
 $('play').addEventListener('click', () => (playing ? stop() : play()));
 $('scrub').addEventListener('input', (e) => { stop(); setFrame(Number(e.target.value)); });
+$('rays').addEventListener('change', () => {
+  if (run) run.result.rays.mesh.visible = $('rays').checked;
+});
 $('overlay').addEventListener('change', () => {
   if (run) { view.layout($('overlay').checked, run.extents); setFrame(frame); }
 });

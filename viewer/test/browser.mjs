@@ -7,7 +7,9 @@
 //     timeline plays (the frame counter advances), a known frame's pelvis height is shown and
 //     equals the REST JSON answer's `frames[k].hips[1]` fetched here independently, and the
 //     contact labels and penetration shown there are that answer's (`annotate=true`:
-//     `remapped_contacts`, `metrics.penetration`);
+//     `remapped_contacts`, `metrics.penetration`), and that frame's InterFaceRays are drawn:
+//     as many spheres as the answer's `frames[k].rays` has hits, as many weighted, and the
+//     canvas changes where they are when the rays toggle is turned off;
 //   - the BVH / JSON / GLB downloads are what their formats begin with;
 //   - no page error or console error; screenshots in OUT.
 // Usage: node browser.mjs BASE_URL API_KEY OUT_DIR
@@ -102,6 +104,7 @@ try {
     fail(`frame ${k}: the page shows penetration ${depth}, the REST answer has ${rest.frames[k].metrics.penetration}`);
   }
   log(`contacts at frame ${k}: ${await page.textContent('#contacts')} = REST remapped_contacts; ${await page.textContent('#metrics')}`);
+  await checkRays(page, rest.frames[k], k);
   await page.screenshot({ path: `${out}/viewer.png` });
 
   for (const [format, head] of [['bvh', 'HIERARCHY'], ['json', '{'], ['glb', 'glTF']]) {
@@ -119,6 +122,45 @@ try {
   log('ok');
 } finally {
   await browser.close();
+}
+
+/// Frame `k`'s rays (`f`, the REST answer's frame) are drawn: the page's counts are the answer's,
+/// and turning the toggle off changes the canvas (the spheres are unlit, so they stand out).
+async function checkRays(page, f, k) {
+  const rays = f.rays;
+  if (!rays?.points?.length) fail(`the REST answer's frame ${k} has no rays`);
+  const weighted = rays.iiw.filter((w) => w >= 0.02).length;
+  const drawn = Number(await page.getAttribute('#ray-info', 'data-drawn'));
+  const shownWeighted = Number(await page.getAttribute('#ray-info', 'data-weighted'));
+  if (drawn !== rays.points.length || shownWeighted !== weighted) {
+    fail(`frame ${k}: the page draws ${drawn} rays (${shownWeighted} weighted), the REST answer has ${rays.points.length} (${weighted})`);
+  }
+  if (!weighted) fail(`frame ${k}: no ray of the REST answer has an IIW of 0.02 or more (expected the seat's)`);
+  const pixels = await page.evaluate(async () => {
+    const frame = () => new Promise((r) => requestAnimationFrame(() => requestAnimationFrame(r)));
+    const grab = () => {
+      const c = document.querySelector('#view canvas');
+      const g = new OffscreenCanvas(c.width, c.height).getContext('2d');
+      g.drawImage(c, 0, 0);
+      return g.getImageData(0, 0, c.width, c.height).data;
+    };
+    const box = document.getElementById('rays');
+    await frame();
+    const on = grab();
+    box.click();
+    await frame();
+    const off = grab();
+    box.click();
+    await frame();
+    let changed = 0;
+    for (let i = 0; i < on.length; i += 4) {
+      if (Math.abs(on[i] - off[i]) + Math.abs(on[i + 1] - off[i + 1]) + Math.abs(on[i + 2] - off[i + 2]) > 30) changed += 1;
+    }
+    return { changed, checked: box.checked };
+  });
+  if (!pixels.checked) fail('the rays toggle did not come back on');
+  if (pixels.changed < 200) fail(`frame ${k}: turning the rays off changes only ${pixels.changed} pixels: the spheres are not drawn`);
+  log(`rays at frame ${k}: ${await page.textContent('#ray-info')} = REST frames[${k}].rays; ${pixels.changed} pixels are the spheres`);
 }
 
 /// Waits for the page's error box and for the buttons to come back; its text.
