@@ -71,7 +71,8 @@ paths:
     post:
       tags: []
       summary: |-
-        Retarget a whole clip: JSON frames (the motion JSON format), BVH or a skinned GLB in; JSON,
+        Retarget a whole clip: JSON frames (the motion JSON format), BVH, a skinned GLB or an
+        animated FBX skeleton in; JSON,
         BVH or a skinned GLB with the target furniture out by `Accept` (`application/json`,
         default, `application/x-bvh` or `model/gltf-binary`).
       description: |-
@@ -175,19 +176,29 @@ paths:
           `foot_sliding` (toes sliding into this frame, 0 to 2: FS's count), `slide_speed` (fastest
           horizontal speed of a toe on the ground, m/s), `penetration` (deepest contact sphere
           inside target furniture, metres) and `broken_interaction` (BI of this frame), as
-          docs/EVAL.md "Metrics" defines them. Default false: the answer is then a motion JSON clip
-          that `POST /v1/retarget` reads back (it refuses these extra fields).
+          docs/EVAL.md "Metrics" defines them; and `rays`, the target scene's InterFaceRays as the
+          paper's Fig. 5 draws them: only the rays that hit (at most 540), `points` (world
+          `[x, y, z]`, metres, rounded to the millimetre), `iiw` (per ray the largest of its six
+          weights, 0 to 1, rounded to 0.01) and `effector` (the index of that weight's effector:
+          0 base, 1 spine, 2 right hand, 3 left hand, 4 right foot, 5 left foot), at most about
+          17 kB of JSON per frame (4 to 6 kB for the 140 to 220 hits of the viewer's examples).
+          The clip's `rays_iiw` says whose weights: `generated` (the IIW generator's Ê^IIW) or
+          `eq3` (Eq. 3 on the answer's pose, for a model without an IIW generator). The rays are
+          those of the model tick the frame was answered from, cast from its root. Default false: the answer is then a motion JSON clip that `POST /v1/retarget`
+          reads back (it refuses these extra fields).
         required: false
         schema:
           type: boolean
       requestBody:
-        description: 'The source clip: motion JSON (canonical poses), a BVH file of any supported rig, or a skinned and animated GLB (docs/FORMATS.md)'
+        description: 'The source clip: motion JSON (canonical poses), a BVH file of any supported rig, a skinned and animated GLB, or an FBX file (ASCII or binary 7.x) with an animated skeleton, its units and axes from the file''s own settings (docs/FORMATS.md). `application/octet-stream` is read as a GLB or an FBX by the body''s magic (`glTF`, `Kaydara FBX Binary`, or an ASCII FBX''s `; FBX` header)'
         content:
           application/json:
             schema:
               $ref: '#/components/schemas/MotionJson'
+          application/octet-stream: {}
           application/x-bvh: {}
           model/gltf-binary: {}
+          model/vnd.fbx: {}
           text/plain: {}
         required: true
       responses:
@@ -290,14 +301,16 @@ paths:
           type: string
           pattern: ^(gltf|unity|unreal|GLTF|UNITY|UNREAL)$
       requestBody:
-        description: A GLB, a glTF with embedded buffers, an OBJ, or a mesh JSON document
+        description: 'A GLB, a glTF with embedded buffers, an OBJ, an FBX (ASCII or binary 7.x; units and axes from the file''s own settings, so `unit_scale` and `up_axis` other than 1 and `y` are refused), or a mesh JSON document. `application/octet-stream` (or no type) is read as the bytes show: the GLB magic, `Kaydara FBX Binary` or an ASCII FBX''s `; FBX` header, a JSON object, an OBJ statement'
         content:
           application/json:
             schema:
               $ref: '#/components/schemas/MeshDocument'
+          application/octet-stream: {}
           model/gltf+json: {}
           model/gltf-binary: {}
           model/obj: {}
+          model/vnd.fbx: {}
         required: true
       responses:
         '200':

@@ -8,6 +8,7 @@
 //! to HTTP errors, [`serve`] the listener. Nothing here reads or builds a gRPC wire type.
 
 pub mod errors;
+pub mod rays;
 pub mod request;
 pub mod serve;
 
@@ -20,6 +21,7 @@ use super::input::{MAX_JOINTS, bvh_height, plausible_height};
 use super::layers;
 use crate::motion::bvh::{self, BvhImport};
 use crate::motion::clip::MotionClip;
+use crate::motion::rig::SourceRig;
 use crate::scene::import::Format;
 use crate::scene::{Label, Mesh};
 use crate::skeleton::{DEFAULT_HEIGHT, Pose, Skeleton};
@@ -161,7 +163,7 @@ fn scene_upload(headers: &HeaderMap, p: &SceneParams, body: Bytes) -> Result<Upl
     if body.is_empty() {
         return Err(ApiError::invalid(
             "body",
-            "empty: send a GLB, glTF, OBJ or mesh JSON document",
+            "empty: send a GLB, glTF, OBJ, FBX or mesh JSON document",
         ));
     }
     let coords = p
@@ -177,6 +179,7 @@ fn scene_upload(headers: &HeaderMap, p: &SceneParams, body: Bytes) -> Result<Upl
         "model/gltf-binary" => Some(Format::Glb),
         "model/gltf+json" => Some(Format::Gltf),
         "model/obj" | "text/plain" => Some(Format::Obj),
+        FBX_TYPE => Some(Format::Fbx),
         "application/json" => {
             let v: serde_json::Value = serde_json::from_slice(&body)
                 .map_err(|e| ApiError::invalid("body", format!("not valid JSON: {e}")))?;
@@ -221,7 +224,7 @@ fn scene_upload(headers: &HeaderMap, p: &SceneParams, body: Bytes) -> Result<Upl
             return Err(ApiError::invalid(
                 "content-type",
                 format!(
-                    "'{other}' is not a scene type: use model/gltf-binary, model/gltf+json, model/obj or application/json"
+                    "'{other}' is not a scene type: use model/gltf-binary, model/gltf+json, model/obj, model/vnd.fbx or application/json"
                 ),
             ));
         }
@@ -236,11 +239,36 @@ fn scene_upload(headers: &HeaderMap, p: &SceneParams, body: Bytes) -> Result<Upl
             ),
         ));
     }
+    if format.or_else(|| Format::sniff(&body)) == Some(Format::Fbx) {
+        fbx_in_its_own_units(p)?;
+    }
     Ok(Upload::File {
         bytes: body,
         format,
         options,
     })
+}
+
+/// An FBX file carries its units and axes (`GlobalSettings`, converted by ufbx): a
+/// `unit_scale` or `up_axis` other than the defaults would be ignored, so it is refused.
+fn fbx_in_its_own_units(p: &SceneParams) -> Result<(), ApiError> {
+    let own = "an FBX file is read in its own units and axes (its GlobalSettings)";
+    if p.unit_scale.is_some_and(|s| s != 1.0) {
+        return Err(ApiError::invalid(
+            "unit_scale",
+            format!("{own}: leave unit_scale at 1"),
+        ));
+    }
+    if p.up_axis
+        .as_deref()
+        .is_some_and(|a| !a.eq_ignore_ascii_case("y"))
+    {
+        return Err(ApiError::invalid(
+            "up_axis",
+            format!("{own}: leave up_axis at y"),
+        ));
+    }
+    Ok(())
 }
 
 /// Upload a furniture scene (idempotent: the same furniture always gets the same id).
@@ -249,11 +277,13 @@ fn scene_upload(headers: &HeaderMap, p: &SceneParams, body: Bytes) -> Result<Upl
     path = "/v1/scenes",
     params(SceneParams),
     request_body(
-        description = "A GLB, a glTF with embedded buffers, an OBJ, or a mesh JSON document",
+        description = "A GLB, a glTF with embedded buffers, an OBJ, an FBX (ASCII or binary 7.x; units and axes from the file's own settings, so `unit_scale` and `up_axis` other than 1 and `y` are refused), or a mesh JSON document. `application/octet-stream` (or no type) is read as the bytes show: the GLB magic, `Kaydara FBX Binary` or an ASCII FBX's `; FBX` header, a JSON object, an OBJ statement",
         content(
             ("model/gltf-binary"),
             ("model/gltf+json"),
             ("model/obj"),
+            ("model/vnd.fbx"),
+            ("application/octet-stream"),
             (MeshDocument = "application/json"),
         )
     ),
@@ -323,7 +353,7 @@ struct ClipIn {
     fps: f32,
     height: Option<f32>,
     /// A BVH body's rig, to answer on.
-    rig: Option<crate::motion::rig::SourceRig>,
+    rig: Option<SourceRig>,
     from: ClipFormat,
 }
 
@@ -332,13 +362,41 @@ enum ClipFormat {
     Json,
     Bvh,
     Gltf,
+    Fbx,
 }
+
+/// The media type of an FBX body, clip or scene. FBX has no registered type; this one follows
+/// the `model/` tree's vendor form. `application/octet-stream` or no type works too: the body's
+/// own header says it is FBX.
+const FBX_TYPE: &str = "model/vnd.fbx";
 
 /// A skinned, animated glTF/GLB body (`motion::gltf_in`), mapped onto the canonical skeleton as
 /// a BVH body is; the height is measured from its bind pose.
 fn gltf_clip(bytes: &[u8]) -> Result<ClipIn, ApiError> {
-    let clip = crate::motion::gltf_in::read("body", bytes)
-        .map_err(|e| ApiError::invalid("body", e.to_string()))?;
+    anim_clip(
+        crate::motion::gltf_in::read("body", bytes),
+        ClipFormat::Gltf,
+    )
+}
+
+/// An animated FBX skeleton, ASCII or binary (`motion::fbx_in`: units and axes from the file's
+/// own settings), mapped and measured as a glTF body.
+fn fbx_clip(bytes: &[u8]) -> Result<ClipIn, ApiError> {
+    anim_clip(crate::motion::fbx_in::read("body", bytes), ClipFormat::Fbx)
+}
+
+/// Whether the body begins as an FBX file does (`Kaydara FBX Binary`, or an ASCII file's
+/// `; FBX` header comment), as the scene importer sniffs it.
+fn is_fbx(bytes: &[u8]) -> bool {
+    Format::sniff(bytes) == Some(Format::Fbx)
+}
+
+/// An animation file's clip (errors already name `body`) on the canonical skeleton.
+fn anim_clip(
+    clip: Result<MotionClip, crate::motion::anim_file::AnimFileError>,
+    from: ClipFormat,
+) -> Result<ClipIn, ApiError> {
+    let clip = clip.map_err(|e| ApiError::invalid("body", e.to_string()))?;
     let map = clip
         .joint_map(&Default::default())
         .map_err(|e| ApiError::invalid("body", format!("body: {e}")))?;
@@ -347,7 +405,7 @@ fn gltf_clip(bytes: &[u8]) -> Result<ClipIn, ApiError> {
         fps: clip.fps,
         height: plausible_height(clip.bind_height()),
         rig: None,
-        from: ClipFormat::Gltf,
+        from,
     })
 }
 
@@ -384,17 +442,13 @@ fn bvh_clip(text: &str, p: &RetargetParams) -> Result<ClipIn, ApiError> {
         .joint_map(&Default::default())
         .map_err(|e| ApiError::invalid("body", e.to_string()))?;
     // As the `retarget` CLI and a gRPC skeleton: measured from the bind pose unless given.
-    let correction = clip.rest_correction(&map);
+    let poses = clip.to_canonical_poses(&map);
+    let (fps, height) = (file.fps(), bvh_height(&file, &import));
     Ok(ClipIn {
-        poses: clip.to_canonical_poses(&map),
-        fps: file.fps(),
-        height: bvh_height(&file, &import),
-        rig: Some(crate::motion::rig::SourceRig {
-            file,
-            import,
-            map,
-            correction,
-        }),
+        poses,
+        fps,
+        height,
+        rig: Some(SourceRig::new(file, import, &clip, map)),
         from: ClipFormat::Bvh,
     })
 }
@@ -546,7 +600,8 @@ fn wants_bvh(headers: &HeaderMap) -> bool {
 
 const BVH_TYPE: &str = "application/x-bvh";
 
-/// Retarget a whole clip: JSON frames (the motion JSON format), BVH or a skinned GLB in; JSON,
+/// Retarget a whole clip: JSON frames (the motion JSON format), BVH, a skinned GLB or an
+/// animated FBX skeleton in; JSON,
 /// BVH or a skinned GLB with the target furniture out by `Accept` (`application/json`,
 /// default, `application/x-bvh` or `model/gltf-binary`).
 ///
@@ -559,8 +614,8 @@ const BVH_TYPE: &str = "application/x-bvh";
     path = "/v1/retarget",
     params(RetargetParams),
     request_body(
-        description = "The source clip: motion JSON (canonical poses), a BVH file of any supported rig, or a skinned and animated GLB (docs/FORMATS.md)",
-        content((MotionJson = "application/json"), ("application/x-bvh"), ("text/plain"), ("model/gltf-binary"))
+        description = "The source clip: motion JSON (canonical poses), a BVH file of any supported rig, a skinned and animated GLB, or an FBX file (ASCII or binary 7.x) with an animated skeleton, its units and axes from the file's own settings (docs/FORMATS.md). `application/octet-stream` is read as a GLB or an FBX by the body's magic (`glTF`, `Kaydara FBX Binary`, or an ASCII FBX's `; FBX` header)",
+        content((MotionJson = "application/json"), ("application/x-bvh"), ("text/plain"), ("model/gltf-binary"), ("model/vnd.fbx"), ("application/octet-stream"))
     ),
     responses(
         (status = 200, description = "The retargeted clip, one frame per input frame: BVH on the body's own rig (`rig=input`, the default for a BVH body) or on the canonical skeleton; JSON, or a skinned GLB with the target furniture, on the canonical skeleton",
@@ -590,7 +645,16 @@ async fn retarget(
         let text = || utf8.map_err(|_| ApiError::invalid("body", "not UTF-8 text"));
         let clip = match ct.as_str() {
             "model/gltf-binary" | "model/gltf+json" => gltf_clip(&body)?,
-            "" if body.starts_with(b"glTF") => gltf_clip(&body)?,
+            FBX_TYPE => fbx_clip(&body)?,
+            "" | "application/octet-stream" if body.starts_with(b"glTF") => gltf_clip(&body)?,
+            "" | "application/octet-stream" if is_fbx(&body) => fbx_clip(&body)?,
+            "application/octet-stream" => {
+                return Err(ApiError::invalid(
+                    "body",
+                    "application/octet-stream: neither a GLB (`glTF` magic) nor an FBX \
+                     (`Kaydara FBX Binary` magic or `; FBX` header); name the type",
+                ));
+            }
             "application/json" => json_clip(text()?)?,
             "application/x-bvh" | "text/plain" | "model/bvh" => bvh_clip(text()?, &p)?,
             "" if text()?.trim_start().starts_with("HIERARCHY") => bvh_clip(text()?, &p)?,
@@ -599,8 +663,8 @@ async fn retarget(
                 return Err(ApiError::invalid(
                     "content-type",
                     format!(
-                        "'{other}': send application/json (motion JSON), application/x-bvh or \
-                         model/gltf-binary"
+                        "'{other}': send application/json (motion JSON), application/x-bvh, \
+                         model/gltf-binary or model/vnd.fbx"
                     ),
                 ));
             }
@@ -654,7 +718,7 @@ async fn retarget(
         st.cfg.motion_limits.poses(&clip.poses).map_err(|e| {
             let field = match clip.from {
                 ClipFormat::Json => format!("frames[{}].{}", e.frame, e.field),
-                ClipFormat::Bvh | ClipFormat::Gltf => "body".to_string(),
+                ClipFormat::Bvh | ClipFormat::Gltf | ClipFormat::Fbx => "body".to_string(),
             };
             ApiError::invalid(field, e.to_string())
         })?;
@@ -666,7 +730,11 @@ async fn retarget(
         let height = cfg.height;
         let warning =
             crate::retarget::seat_warning(&crate::retarget::seated_without_seat(&cfg, &clip.poses));
-        let out = super::run_clip(&st, cfg, clip.poses)
+        // The rays are read off the session only when the answer carries them.
+        let look = move |s: &crate::retarget::Session, o: &crate::retarget::StepOutput| {
+            annotate.then(|| rays::FrameRays::of(s, o, height))
+        };
+        let (out, frame_rays) = super::run_clip_observed(&st, cfg, clip.poses, look)
             .await
             .map_err(errors::engine)?;
         let poses: Vec<Pose> = out.iter().map(|o| o.pose).collect();
@@ -698,7 +766,8 @@ async fn retarget(
             crate::motion::json::write(&skeleton, fps, &poses, &mut buf)
                 .map_err(|e| ApiError::internal(format!("writing JSON: {e}")))?;
             if annotate {
-                buf = annotated(&buf, &out, &target_scene, fps, height)?;
+                let frame_rays: Vec<_> = frame_rays.into_iter().flatten().collect();
+                buf = annotated(&buf, &out, &frame_rays, &target_scene, fps, height)?;
             }
             "application/json"
         };
@@ -719,10 +788,13 @@ async fn retarget(
 }
 
 /// A JSON answer with `annotate=true`: each frame of the motion JSON `clip` gains the contacts
-/// (named as in gRPC's `RetargetedFrame`) and `eval::metrics::frame_metrics` on `target`.
+/// (named as in gRPC's `RetargetedFrame`), `eval::metrics::frame_metrics` on `target` and the
+/// target InterFaceRays with their IIW (`rays`); the clip, `rays_iiw`, where the weights came
+/// from.
 fn annotated(
     clip: &[u8],
     out: &[crate::retarget::StepOutput],
+    frame_rays: &[rays::FrameRays],
     target: &crate::scene::Scene,
     fps: f32,
     height: f32,
@@ -733,11 +805,14 @@ fn annotated(
     let globals: Vec<_> = out.iter().map(|o| o.global).collect();
     let expected: Vec<_> = out.iter().map(|o| o.remapped).collect();
     let metrics = crate::eval::metrics::frame_metrics(target, &globals, &expected, fps, height);
+    if let Some(r) = frame_rays.first() {
+        v["rays_iiw"] = r.source.name().into();
+    }
     let frames = v["frames"]
         .as_array_mut()
-        .filter(|f| f.len() == out.len())
+        .filter(|f| f.len() == out.len() && frame_rays.len() == out.len())
         .ok_or_else(|| internal("frames do not match the clip".into()))?;
-    for ((frame, o), m) in frames.iter_mut().zip(out).zip(&metrics) {
+    for (((frame, o), m), r) in frames.iter_mut().zip(out).zip(&metrics).zip(frame_rays) {
         let f = frame
             .as_object_mut()
             .ok_or_else(|| internal("a frame is not an object".into()))?;
@@ -752,6 +827,7 @@ fn annotated(
                 "broken_interaction": m.broken_interaction,
             }),
         );
+        f.insert("rays".into(), r.to_json());
     }
     serde_json::to_vec(&v).map_err(|e| internal(e.to_string()))
 }
