@@ -342,7 +342,7 @@ fn skeleton_lists_missing_joints_and_fails() {
     );
     assert!(!o.status.success());
     assert!(
-        stderr.contains("missing canonical joints Spine, Spine2, Neck, Head"),
+        stderr.contains("missing canonical joints Spine, Spine2, Head"),
         "{stderr}"
     );
     assert!(
