@@ -1611,3 +1611,67 @@ async fn a_slow_reader_gets_every_answer_in_order_and_slows_no_other_stream() {
         "the other stream waited {other_took:?}"
     );
 }
+
+/// Overload that queues in the stream itself, not in the compute queue: every inference waits
+/// 100 ms for rows that never come (`--batch-wait`), so a 30 FPS stream is answered at 10 FPS
+/// whatever the machine, and its frames wait behind each other ever longer (time-scaled: the
+/// 96-stream soak of BENCHMARKS.md reached 7 s). Past `--max-frame-lag` the stream ends
+/// RESOURCE_EXHAUSTED with Retry-After, after in-order answers for every earlier frame.
+#[tokio::test(flavor = "multi_thread", worker_threads = 2)]
+async fn a_stream_falling_behind_real_time_is_refused_after_its_earlier_answers() {
+    let f = fixtures();
+    let server = Server::start(&[
+        "--batch-wait",
+        "100ms",
+        "--max-queue-delay",
+        "60s",
+        "--max-frame-lag",
+        "300ms",
+    ]);
+    let mut c = server.client().await;
+    let (source, target) = (
+        put(&mut c, &f.source_glb).await,
+        put(&mut c, &f.target_glb).await,
+    );
+    let (_, height, frames) = source_frames();
+    let n = 40u64;
+    let mut s = open(&mut c, start_msg(&source, &target, 30.0, height)).await;
+    for i in 0..n {
+        s.tx.send(frame_msg(i, frames[i as usize].clone()))
+            .await
+            .unwrap();
+    }
+    drop(std::mem::replace(&mut s.tx, mpsc::channel(1).0));
+    let t = Instant::now();
+    let mut got = Vec::new();
+    let e = loop {
+        match next_frame(&mut s).await {
+            Ok(Some(f)) => got.push(f.index),
+            Ok(None) => panic!("the stream ended OK after {} of {n} answers", got.len()),
+            Err(e) => break e,
+        }
+    };
+    let took = t.elapsed();
+    assert_eq!(got, (0..got.len() as u64).collect::<Vec<_>>(), "in order");
+    // Frame k waits ≈ k · (100 − 33) ms: refused near frame 5, not after all 40 (4 s).
+    assert!(!got.is_empty() && got.len() < 20, "{} answers", got.len());
+    assert_eq!(e.code(), tonic::Code::ResourceExhausted, "{e:?}");
+    assert!(
+        e.message().contains("server is overloaded"),
+        "{}",
+        e.message()
+    );
+    assert!(e.message().contains("--max-frame-lag"), "{}", e.message());
+    let frame = format!("frame {}:", got.len());
+    assert!(e.message().starts_with(&frame), "{}", e.message());
+    assert!(e.metadata().get("retry-after").is_some(), "{e:?}");
+    eprintln!(
+        "falling behind: {} answers, then refused after {took:?}",
+        got.len()
+    );
+    let t = Instant::now();
+    while server.metric("interfacerays_sessions_active").await != 0.0 {
+        assert!(t.elapsed() < Duration::from_secs(5), "session not freed");
+        tokio::time::sleep(Duration::from_millis(50)).await;
+    }
+}

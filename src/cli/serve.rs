@@ -155,6 +155,12 @@ pub struct Args {
     /// (RESOURCE_EXHAUSTED, Retry-After) instead of answered late.
     #[arg(long, env = "IR_MAX_QUEUE_DELAY", default_value = "500ms", value_parser = parse_duration)]
     pub max_queue_delay: Duration,
+    /// Longest a stream's next frame may wait behind the stream's earlier frames, counted from
+    /// its arrival or, when the client sent it ahead, from its place in real time (`start.fps`);
+    /// beyond it the stream ends RESOURCE_EXHAUSTED with Retry-After, after the answers of every
+    /// earlier frame, instead of answering ever later (docs/RELIABILITY.md "Overload").
+    #[arg(long, env = "IR_MAX_FRAME_LAG", default_value = "1s", value_parser = parse_duration)]
+    pub max_frame_lag: Duration,
     /// Send GOAWAY to gRPC connections of this age, so new calls rebalance across replicas;
     /// streams already open on the connection go on (see --max-connection-age-grace).
     #[arg(long, env = "IR_MAX_CONNECTION_AGE", default_value = "10m", value_parser = parse_duration)]
@@ -239,6 +245,7 @@ impl Args {
             },
             compute_threads: self.compute_threads.unwrap_or(d.compute_threads),
             max_queue_delay: self.max_queue_delay,
+            max_frame_lag: self.max_frame_lag,
             max_connection_age: self.max_connection_age,
             max_connection_age_grace: self.max_connection_age_grace,
             keepalive_interval: self.keepalive,

@@ -53,6 +53,10 @@ pub struct ServerConfig {
     pub compute_threads: usize,
     /// Longest a frame waits for a compute thread before it is refused RESOURCE_EXHAUSTED.
     pub max_queue_delay: Duration,
+    /// Longest a stream's next frame may have waited behind its earlier frames (counted from
+    /// its arrival, or its place in real time when sent ahead) before the stream is ended
+    /// RESOURCE_EXHAUSTED, after the answers of every earlier frame.
+    pub max_frame_lag: Duration,
     /// GOAWAY after this age: new calls go elsewhere, open streams continue.
     pub max_connection_age: Duration,
     /// Hard close this long after the GOAWAY; long (24 h) so no live stream is cut.
@@ -96,6 +100,7 @@ impl Default for ServerConfig {
             batch: BatchConfig::default(),
             compute_threads: std::thread::available_parallelism().map_or(2, |n| n.get()),
             max_queue_delay: Duration::from_millis(500),
+            max_frame_lag: Duration::from_secs(1),
             max_connection_age: Duration::from_secs(600),
             max_connection_age_grace: Duration::from_secs(24 * 3600),
             keepalive_interval: Duration::from_secs(30),

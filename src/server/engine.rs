@@ -38,6 +38,12 @@ pub enum Overload {
     InferenceQueue,
     /// Every session slot is taken (`--max-sessions`).
     Sessions,
+    /// A stream's next frame has waited longer than `max_frame_lag` (`--max-frame-lag`)
+    /// behind the stream's earlier frames: it falls further behind real time with every frame.
+    FrameLag {
+        waited: Duration,
+        max_frame_lag: Duration,
+    },
 }
 
 impl std::fmt::Display for Overload {
@@ -52,6 +58,16 @@ impl std::fmt::Display for Overload {
                 f.write_str("server is at its inference queue limit; retry later")
             }
             Overload::Sessions => f.write_str("server is at its session limit; retry later"),
+            Overload::FrameLag {
+                waited,
+                max_frame_lag,
+            } => write!(
+                f,
+                "server is overloaded: this frame waited {} ms behind the stream's earlier \
+                 frames, longer than {max_frame_lag:?} (--max-frame-lag); every earlier frame \
+                 was answered: resume later or on another replica",
+                waited.as_millis()
+            ),
         }
     }
 }
@@ -164,6 +180,17 @@ impl Engine {
 
     pub fn info(&self) -> &ModelInfo {
         self.model.info()
+    }
+
+    /// The refusal of a stream whose next frame `waited` past `max_frame_lag`.
+    pub fn lagging(&self, waited: Duration, max_frame_lag: Duration) -> EngineError {
+        EngineError::Overloaded {
+            what: Overload::FrameLag {
+                waited,
+                max_frame_lag,
+            },
+            retry_after: self.retry_after,
+        }
     }
 
     /// Run `f` on the blocking pool, at most `compute_threads` at a time. A frame that would

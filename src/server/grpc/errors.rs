@@ -142,6 +142,32 @@ mod tests {
         }
     }
 
+    /// A stream behind real time: overloaded, with Retry-After, naming the frame and the flag.
+    #[test]
+    fn a_lagging_stream_is_resource_exhausted_with_retry_after() {
+        use crate::server::engine::Overload;
+        use std::time::Duration;
+        let what = Overload::FrameLag {
+            waited: Duration::from_millis(1204),
+            max_frame_lag: Duration::from_secs(1),
+        };
+        let e = EngineError::Overloaded {
+            what,
+            retry_after: RETRY,
+        };
+        let a = stream_frame(e, 41);
+        assert_eq!(a.grpc_code(), Code::ResourceExhausted);
+        assert!(
+            a.message.starts_with("frame 41: server is overloaded"),
+            "{a}"
+        );
+        assert!(
+            a.message.contains("waited 1204 ms") && a.message.contains("--max-frame-lag"),
+            "{a}"
+        );
+        assert_eq!((a.field, a.retry_after), (None, Some(RETRY)));
+    }
+
     /// A failure naming no field says which streamed frame it ended on; a frame's own error
     /// already does, and names `frame`.
     #[test]

@@ -3,6 +3,7 @@
 //! runs the listener; [`errors`] is the one mapping of domain errors to gRPC errors.
 
 pub mod errors;
+mod lag;
 pub mod serve;
 
 use super::engine::{EngineError, FrameTimes};
@@ -16,8 +17,11 @@ use crate::retarget::{Session, SessionConfig};
 use errors::Frames;
 use std::pin::Pin;
 use std::sync::Arc;
+use std::task::{Context, Poll};
 use std::time::Instant;
 use tokio::sync::mpsc;
+use tokio::sync::mpsc::error::TrySendError;
+use tokio_stream::Stream;
 use tokio_stream::wrappers::ReceiverStream;
 use tonic::{Request, Response, Status, Streaming};
 use tracing::Instrument;
@@ -261,12 +265,40 @@ fn inbound_error(e: &Status, field: &str, limit: usize) -> End {
     }
 }
 
+type Inbound = Streaming<proto::RetargetRequest>;
+type Outbound = mpsc::Sender<Result<proto::RetargetResponse, Status>>;
+
+/// The next request if the stream has one buffered, without waiting; `None` when it must wait
+/// for the client (it has caught up).
+fn buffered(inbound: &mut Inbound) -> Option<Result<Option<proto::RetargetRequest>, Status>> {
+    let mut cx = Context::from_waker(std::task::Waker::noop());
+    match Pin::new(inbound).poll_next(&mut cx) {
+        Poll::Ready(m) => Some(m.transpose()),
+        Poll::Pending => None,
+    }
+}
+
+/// Sends an answer; the time spent waiting for the client to make room (it did not read) is
+/// the client's, not the server's lag. `false`: the client went away.
+async fn answer(tx: &Outbound, msg: proto::RetargetResponse, lag: &mut lag::Lag) -> bool {
+    match tx.try_send(Ok(msg)) {
+        Ok(()) => true,
+        Err(TrySendError::Closed(_)) => false,
+        Err(TrySendError::Full(msg)) => {
+            let t = Instant::now();
+            let sent = tx.send(msg).await.is_ok();
+            lag.client_held(t.elapsed());
+            sent
+        }
+    }
+}
+
 async fn run_stream(
     st: Arc<AppState>,
     guard: SessionGuard,
     pending: Option<KeyPending>,
-    mut inbound: Streaming<proto::RetargetRequest>,
-    tx: mpsc::Sender<Result<proto::RetargetResponse, Status>>,
+    mut inbound: Inbound,
+    tx: Outbound,
 ) {
     let mut stop = st.drain.stop_streams();
     let idle = st.cfg.idle_timeout;
@@ -316,6 +348,8 @@ async fn run_stream(
             to_client,
         } = opened;
         let setup = super::resume::fingerprint(&cfg, &decoder);
+        let mut lag = lag::Lag::new(cfg.fps);
+        let max_lag = st.cfg.max_frame_lag;
         let mut session = match Session::new(cfg, st.engine.info()) {
             Ok(s) => s,
             Err(e) => return End::Error(errors::retarget(&e, Frames::Stream)),
@@ -344,10 +378,19 @@ async fn run_stream(
         }
         let mut session = Some(session);
         loop {
-            let next = tokio::select! {
-                biased;
-                _ = stop.wait_for(|s| *s) => return End::Drained,
-                m = tokio::time::timeout(idle, inbound.message()) => m,
+            if *stop.borrow() {
+                return End::Drained;
+            }
+            let (next, waited) = match buffered(&mut inbound) {
+                Some(m) => (Ok(m), false),
+                None => {
+                    let m = tokio::select! {
+                        biased;
+                        _ = stop.wait_for(|s| *s) => return End::Drained,
+                        m = tokio::time::timeout(idle, inbound.message()) => m,
+                    };
+                    (m, true)
+                }
             };
             let frame = match next {
                 Err(_) => {
@@ -384,6 +427,11 @@ async fn run_stream(
                     "frame.index",
                     format!("expected {expected}, got {} ({what})", frame.index),
                 ));
+            }
+            let waited_for = lag.frame(expected, received, waited);
+            if waited_for > max_lag {
+                let e = st.engine.lagging(waited_for, max_lag);
+                return End::Error(errors::stream_frame(e, expected));
             }
             let pose = match decoder.decode(&frame.joints, "frame") {
                 Ok(p) => p,
@@ -425,7 +473,7 @@ async fn run_stream(
             let msg = proto::RetargetResponse {
                 message: Some(proto::retarget_response::Message::Frame(encoded)),
             };
-            if tx.send(Ok(msg)).await.is_err() {
+            if !answer(&tx, msg, &mut lag).await {
                 return End::ClientGone;
             }
             expected += 1;
