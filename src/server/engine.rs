@@ -218,13 +218,15 @@ impl Engine {
 
     /// One streamed frame: sensing on the compute pool, the generators through the batcher
     /// (awaited, no thread held), hand targets and the solve on the compute pool. The session
-    /// travels into each stage and back; `None` when a stage lost it (a panic).
+    /// travels into each stage and back, boxed: moved by value it was several memcpys of the
+    /// whole session per tick (7 % of the server's CPU at 64 streams, BENCHMARKS.md); `None`
+    /// when a stage lost it (a panic).
     pub async fn step(
         &self,
-        mut session: Session,
+        mut session: Box<Session>,
         pose: Pose,
     ) -> (
-        Option<Session>,
+        Option<Box<Session>>,
         Result<(StepOutput, FrameTimes), EngineError>,
     ) {
         let t0 = Instant::now();
@@ -259,9 +261,9 @@ impl Engine {
     /// One model tick of the last pushed frame ([`Session::push`]).
     async fn tick(
         &self,
-        mut session: Session,
+        mut session: Box<Session>,
         tick: usize,
-    ) -> (Option<Session>, Result<FrameTimes, EngineError>) {
+    ) -> (Option<Box<Session>>, Result<FrameTimes, EngineError>) {
         let t0 = Instant::now();
         let prepared = self
             .compute(move || {

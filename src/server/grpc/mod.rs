@@ -376,7 +376,7 @@ async fn run_stream(
         if tx.send(Ok(msg)).await.is_err() {
             return End::ClientGone;
         }
-        let mut session = Some(session);
+        let mut session = Some(Box::new(session));
         loop {
             if *stop.borrow() {
                 return End::Drained;
