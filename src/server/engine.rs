@@ -38,6 +38,12 @@ pub enum Overload {
     InferenceQueue,
     /// Every session slot is taken (`--max-sessions`).
     Sessions,
+    /// A stream's next frame has waited longer than `max_frame_lag` (`--max-frame-lag`)
+    /// behind the stream's earlier frames: it falls further behind real time with every frame.
+    FrameLag {
+        waited: Duration,
+        max_frame_lag: Duration,
+    },
 }
 
 impl std::fmt::Display for Overload {
@@ -52,6 +58,16 @@ impl std::fmt::Display for Overload {
                 f.write_str("server is at its inference queue limit; retry later")
             }
             Overload::Sessions => f.write_str("server is at its session limit; retry later"),
+            Overload::FrameLag {
+                waited,
+                max_frame_lag,
+            } => write!(
+                f,
+                "server is overloaded: this frame waited {} ms behind the stream's earlier \
+                 frames, longer than {max_frame_lag:?} (--max-frame-lag); every earlier frame \
+                 was answered: resume later or on another replica",
+                waited.as_millis()
+            ),
         }
     }
 }
@@ -166,6 +182,17 @@ impl Engine {
         self.model.info()
     }
 
+    /// The refusal of a stream whose next frame `waited` past `max_frame_lag`.
+    pub fn lagging(&self, waited: Duration, max_frame_lag: Duration) -> EngineError {
+        EngineError::Overloaded {
+            what: Overload::FrameLag {
+                waited,
+                max_frame_lag,
+            },
+            retry_after: self.retry_after,
+        }
+    }
+
     /// Run `f` on the blocking pool, at most `compute_threads` at a time. A frame that would
     /// wait longer than `max_queue_delay` for a thread is refused (RESOURCE_EXHAUSTED with
     /// Retry-After): under overload a real-time client gets a fast, clear answer instead of
@@ -191,13 +218,15 @@ impl Engine {
 
     /// One streamed frame: sensing on the compute pool, the generators through the batcher
     /// (awaited, no thread held), hand targets and the solve on the compute pool. The session
-    /// travels into each stage and back; `None` when a stage lost it (a panic).
+    /// travels into each stage and back, boxed: moved by value it was several memcpys of the
+    /// whole session per tick (7 % of the server's CPU at 64 streams, BENCHMARKS.md); `None`
+    /// when a stage lost it (a panic).
     pub async fn step(
         &self,
-        mut session: Session,
+        mut session: Box<Session>,
         pose: Pose,
     ) -> (
-        Option<Session>,
+        Option<Box<Session>>,
         Result<(StepOutput, FrameTimes), EngineError>,
     ) {
         let t0 = Instant::now();
@@ -232,9 +261,9 @@ impl Engine {
     /// One model tick of the last pushed frame ([`Session::push`]).
     async fn tick(
         &self,
-        mut session: Session,
+        mut session: Box<Session>,
         tick: usize,
-    ) -> (Option<Session>, Result<FrameTimes, EngineError>) {
+    ) -> (Option<Box<Session>>, Result<FrameTimes, EngineError>) {
         let t0 = Instant::now();
         let prepared = self
             .compute(move || {
