@@ -506,6 +506,7 @@ components:
       - max_skeleton_joints
       - min_bone_length_m
       - max_queue_delay_ms
+      - max_frame_lag_ms
       - batch_queue
       properties:
         batch_queue:
@@ -525,6 +526,13 @@ components:
           minimum: 0
         max_clip_frames:
           type: integer
+          minimum: 0
+        max_frame_lag_ms:
+          type: integer
+          format: int64
+          description: |-
+            Longest a stream's next frame may wait behind its earlier ones before the stream is
+            refused (`--max-frame-lag`: overload that queues in the stream itself).
           minimum: 0
         max_message_bytes:
           type: integer

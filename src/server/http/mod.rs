@@ -871,6 +871,9 @@ pub struct Limits {
     pub min_bone_length_m: f32,
     /// Longest a frame waits for a compute thread before it is refused (overload).
     pub max_queue_delay_ms: u64,
+    /// Longest a stream's next frame may wait behind its earlier ones before the stream is
+    /// refused (`--max-frame-lag`: overload that queues in the stream itself).
+    pub max_frame_lag_ms: u64,
     /// Inference rows that may queue across sessions before frames are refused.
     pub batch_queue: usize,
 }
@@ -925,6 +928,7 @@ async fn info(State(st): St) -> Json<Info> {
             max_skeleton_joints: MAX_JOINTS,
             min_bone_length_m: crate::motion::hierarchy::MIN_BONE_LENGTH,
             max_queue_delay_ms: c.max_queue_delay.as_millis() as u64,
+            max_frame_lag_ms: c.max_frame_lag.as_millis() as u64,
             batch_queue: c.batch.queue_capacity,
         },
         coordinate_systems: ["GLTF", "UNITY", "UNREAL"].map(String::from).to_vec(),
