@@ -1,7 +1,8 @@
 //! Memory held per frame: a session stepped for many frames on the shipped models must end with
 //! the heap it had after warming up. A counting global allocator (this test binary only) tracks
 //! the bytes live; a leak of even one small allocation per inference run shows as tens of kB
-//! here, and as unbounded RSS growth on a server that runs for days.
+//! here, and as unbounded RSS growth on a server that runs for days. It also counts each
+//! thread's allocations, for the paths that must allocate nothing per frame.
 
 mod common;
 
@@ -13,6 +14,7 @@ use interfacerays::motion::clip::MotionClip;
 use interfacerays::retarget::{Session, SessionOptions};
 use interfacerays::scene::import::{Format, ImportOptions, load_bytes};
 use std::alloc::{GlobalAlloc, Layout, System};
+use std::cell::Cell;
 use std::sync::Arc;
 use std::sync::atomic::{AtomicIsize, Ordering};
 
@@ -20,9 +22,20 @@ struct Counting;
 
 static LIVE: AtomicIsize = AtomicIsize::new(0);
 
+thread_local! {
+    /// Allocations (and reallocations) made by this thread; per thread, as the tests run in
+    /// parallel.
+    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
+}
+
+fn count_allocation() {
+    ALLOCATIONS.with(|c| c.set(c.get() + 1));
+}
+
 unsafe impl GlobalAlloc for Counting {
     unsafe fn alloc(&self, l: Layout) -> *mut u8 {
         LIVE.fetch_add(l.size() as isize, Ordering::Relaxed);
+        count_allocation();
         unsafe { System.alloc(l) }
     }
     unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
@@ -31,6 +44,7 @@ unsafe impl GlobalAlloc for Counting {
     }
     unsafe fn realloc(&self, p: *mut u8, l: Layout, new: usize) -> *mut u8 {
         LIVE.fetch_add(new as isize - l.size() as isize, Ordering::Relaxed);
+        count_allocation();
         unsafe { System.realloc(p, l, new) }
     }
 }
@@ -81,4 +95,41 @@ fn a_session_holds_no_more_heap_after_a_thousand_frames() {
         growth <= MAX_GROWTH,
         "the live heap grew {growth} bytes over {MEASURED} frames (at most {MAX_GROWTH})"
     );
+}
+
+/// A stream frame is decoded (client joints → the canonical pose) with no allocation: its
+/// buffers are the decoder's own, and a joint's field path is written only for an error.
+#[test]
+fn decoding_a_stream_frame_allocates_nothing() {
+    use interfacerays::server::coords::CoordinateSystem;
+    use interfacerays::server::proto;
+    use interfacerays::server::wire::FrameDecoder;
+    let skeleton = interfacerays::skeleton::Skeleton::default();
+    let rest = skeleton.forward(&skeleton.rest_pose());
+    let joints: Vec<proto::Transform> = rest
+        .positions
+        .iter()
+        .zip(&rest.rotations)
+        .map(|(p, q)| proto::Transform {
+            position: Some(proto::Vec3 {
+                x: p.x,
+                y: p.y,
+                z: p.z,
+            }),
+            rotation: Some(proto::Quat {
+                x: q.x,
+                y: q.y,
+                z: q.z,
+                w: q.w,
+            }),
+        })
+        .collect();
+    let mut decoder =
+        FrameDecoder::new(None, CoordinateSystem::Gltf, Default::default(), "start").unwrap();
+    decoder.decode(&joints, "frame").unwrap();
+    let before = ALLOCATIONS.with(Cell::get);
+    for _ in 0..100 {
+        std::hint::black_box(decoder.decode(&joints, "frame").unwrap());
+    }
+    assert_eq!(ALLOCATIONS.with(Cell::get) - before, 0);
 }

@@ -338,8 +338,8 @@ impl FrameDecoder {
         frame.clear();
         for (i, t) in joints.iter().enumerate() {
             let name = &self.clip.joint_names[i];
-            let at = format!("{field}.joints[{i}]");
-            frame.push(transform(t, self.to_server, &self.limits, &at, name)?);
+            let at = Indexed(field, "joints", i);
+            frame.push(transform(t, self.to_server, &self.limits, at, name)?);
         }
         self.clip
             .canonical_frame_into(0, &self.map, &self.correction, &mut self.scratch);
@@ -380,11 +380,22 @@ fn encode_rig(poser: &RigPoser, pose: &RigPose, to_client: &Conversion) -> proto
 
 /// A checked transform in the server frame: a position inside the world bound, a rotation
 /// within the norm tolerance (normalised), as [`MotionLimits`] says.
+/// The field path `{0}.{1}[{2}]`, written out only when an error names it: a frame decodes
+/// with no allocation.
+#[derive(Clone, Copy)]
+struct Indexed<'a>(&'a str, &'static str, usize);
+
+impl std::fmt::Display for Indexed<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}.{}[{}]", self.0, self.1, self.2)
+    }
+}
+
 fn transform(
     t: &proto::Transform,
     to_server: Conversion,
     limits: &MotionLimits,
-    field: &str,
+    field: Indexed<'_>,
     joint: &str,
 ) -> Result<(Vec3, Quat), ApiError> {
     let p = t.position.as_ref().ok_or_else(|| {
@@ -511,8 +522,8 @@ fn client_rig(
         hierarchy::parents_from_wire(&s.parents).map_err(|e| hierarchy_error(&e, field))?;
     let mut bind = Vec::with_capacity(n);
     for (i, t) in s.bind.iter().enumerate() {
-        let at = format!("{field}.bind[{i}]");
-        bind.push(transform(t, to_server, limits, &at, &s.joint_names[i])?);
+        let at = Indexed(field, "bind", i);
+        bind.push(transform(t, to_server, limits, at, &s.joint_names[i])?);
     }
     Ok((s.joint_names.clone(), parents, bind))
 }
