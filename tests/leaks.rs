@@ -110,19 +110,7 @@ fn decoding_a_stream_frame_allocates_nothing() {
         .positions
         .iter()
         .zip(&rest.rotations)
-        .map(|(p, q)| proto::Transform {
-            position: Some(proto::Vec3 {
-                x: p.x,
-                y: p.y,
-                z: p.z,
-            }),
-            rotation: Some(proto::Quat {
-                x: q.x,
-                y: q.y,
-                z: q.z,
-                w: q.w,
-            }),
-        })
+        .map(|(p, q)| common::rig::transform(*p, *q))
         .collect();
     let mut decoder =
         FrameDecoder::new(None, CoordinateSystem::Gltf, Default::default(), "start").unwrap();
