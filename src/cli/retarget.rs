@@ -1,7 +1,7 @@
 //! `retarget`: move a clip recorded against one scene onto another, offline.
 //! BVH (any mapped rig), a skinned and animated glTF/GLB or FBX, or our JSON clip in; BVH on
 //! the input rig (canonical for the others), or a skinned GLB with the target furniture
-//! (`--out x.glb`), out; optional renders of source | retargeted frames. Nothing is written
+//! (`--out x.glb`: a glTF input's own character, else the canonical skeleton), out; optional renders of source | retargeted frames. Nothing is written
 //! unless every frame retargets, and every file is written whole or not at all.
 
 use super::scene_args::SceneArgs;
@@ -35,11 +35,17 @@ pub struct Args {
     /// Scene to retarget onto.
     #[arg(long)]
     pub target_scene: String,
-    /// Output, by extension: .glb writes a skinned glTF 2.0 of the canonical skeleton with one
-    /// animation and the target furniture; anything else a BVH (the input's own rig for BVH
-    /// input, else the canonical skeleton, centimetres).
+    /// Output, by extension: .glb writes a skinned glTF 2.0 with one animation and the target
+    /// furniture (a .glb/.gltf input's own character, else the canonical skeleton); anything
+    /// else a BVH (the input's own rig for BVH input, else the canonical skeleton,
+    /// centimetres).
     #[arg(long)]
     pub out: PathBuf,
+    /// Which skeleton the output is on: input (a BVH input's own rig in a BVH, a glTF input's
+    /// own nodes, meshes and skin in a GLB; the canonical skeleton otherwise) or canonical
+    /// (always the 25-joint canonical skeleton).
+    #[arg(long, default_value = "input", value_parser = ["input", "canonical"])]
+    pub rig: String,
     /// Also write the result as a JSON clip.
     #[arg(long)]
     pub json: Option<PathBuf>,
@@ -96,13 +102,16 @@ pub struct Args {
     pub quiet: bool,
 }
 
-/// Poses, fps, implied height, BVH rig: what [`read_clip`] returns.
-type ReadClip = (
-    Vec<Pose>,
-    f32,
-    Option<f32>,
-    Option<crate::motion::rig::SourceRig>,
-);
+/// Poses, fps, implied height, the input's own rig: what [`read_clip`] returns.
+type ReadClip = (Vec<Pose>, f32, Option<f32>, Option<InputRig>);
+
+/// The input's own rig, to answer on.
+enum InputRig {
+    /// A BVH file's joints, offsets and channels.
+    Bvh(crate::motion::rig::SourceRig),
+    /// A skinned glTF's nodes, meshes and skin.
+    Gltf(Box<crate::motion::gltf_rig::GltfRig>),
+}
 
 /// `clip` mapped onto the canonical skeleton with the `--joint` overrides, and the map.
 fn canonical_poses(
@@ -130,13 +139,21 @@ fn read_clip(a: &Args) -> anyhow::Result<ReadClip> {
     if matches!(ext.as_str(), "glb" | "gltf" | "fbx") {
         let name = path.display().to_string();
         let bytes = std::fs::read(path).with_context(|| name.clone())?;
-        let clip = if ext == "fbx" {
-            crate::motion::fbx_in::read(&name, &bytes)?
-        } else {
-            crate::motion::gltf_in::read(&name, &bytes)?
-        };
-        let height = crate::server::wire::plausible_height(clip.bind_height());
-        return Ok((canonical_poses(&clip, &name, a)?.0, clip.fps, height, None));
+        let height = |clip: &MotionClip| crate::server::wire::plausible_height(clip.bind_height());
+        if ext == "fbx" {
+            let clip = crate::motion::fbx_in::read(&name, &bytes)?;
+            return Ok((
+                canonical_poses(&clip, &name, a)?.0,
+                clip.fps,
+                height(&clip),
+                None,
+            ));
+        }
+        let (clip, nodes) = crate::motion::gltf_in::read_rig(&name, &bytes)?;
+        let (poses, map) = canonical_poses(&clip, &name, a)?;
+        let rig = crate::motion::gltf_rig::GltfRig::new(&name, &bytes, &clip, nodes, &map)?;
+        let rig = Some(InputRig::Gltf(Box::new(rig)));
+        return Ok((poses, clip.fps, height(&clip), rig));
     }
     let text = std::fs::read_to_string(path).with_context(|| path.display().to_string())?;
     if ext == "json" {
@@ -163,7 +180,7 @@ fn read_clip(a: &Args) -> anyhow::Result<ReadClip> {
     let height = crate::server::wire::bvh_height(&file, &import);
     let fps = file.fps();
     let rig = crate::motion::rig::SourceRig::new(file, import, &clip, map);
-    Ok((poses, fps, height, Some(rig)))
+    Ok((poses, fps, height, Some(InputRig::Bvh(rig))))
 }
 
 /// `--joint SRC=CANONICAL` values as (source, canonical) pairs, in the order given.
@@ -242,17 +259,19 @@ pub fn run(a: Args) -> anyhow::Result<()> {
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("glb"));
     let mut out_bytes = Vec::new();
-    match &rig {
+    let globals: Vec<GlobalPose> = out.iter().map(|o| o.global).collect();
+    match rig.as_ref().filter(|_| a.rig == "input") {
+        // glTF in: the user's own character out (nodes, meshes, skin, materials).
+        Some(InputRig::Gltf(r)) if glb_out => {
+            out_bytes = r.write_glb(&globals, fps, target.meshes())?;
+        }
         _ if glb_out => {
             out_bytes =
                 crate::motion::gltf_out::write_glb(&skeleton, fps, &result, target.meshes())?;
         }
         // BVH in: the same rig out (names, hierarchy, OFFSETs, channels), so DCC tools re-use it.
-        Some(r) => {
-            let globals: Vec<GlobalPose> = out.iter().map(|o| o.global).collect();
-            r.write(&globals, fps)?.write(&mut out_bytes)?;
-        }
-        None => bvh::write_canonical(&skeleton, fps, &result, &mut out_bytes, 100.0)?,
+        Some(InputRig::Bvh(r)) => r.write(&globals, fps)?.write(&mut out_bytes)?,
+        _ => bvh::write_canonical(&skeleton, fps, &result, &mut out_bytes, 100.0)?,
     }
     let mut json_bytes = Vec::new();
     if a.json.is_some() {

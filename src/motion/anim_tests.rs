@@ -17,7 +17,7 @@ fn angle(a: Quat, b: Quat) -> f32 {
 }
 
 /// `frames` poses of varied motion: every joint turning, the hips walking and bobbing.
-fn motion(skeleton: &Skeleton, frames: usize) -> Vec<Pose> {
+pub(super) fn motion(skeleton: &Skeleton, frames: usize) -> Vec<Pose> {
     (0..frames)
         .map(|f| {
             let t = f as f32 / 30.0;
@@ -37,7 +37,7 @@ fn motion(skeleton: &Skeleton, frames: usize) -> Vec<Pose> {
         .collect()
 }
 
-fn furniture() -> Vec<Mesh> {
+pub(super) fn furniture() -> Vec<Mesh> {
     vec![Mesh::cuboid(
         "chair",
         Label::Chair,
@@ -103,14 +103,14 @@ fn glb_out_refuses_what_gltf_cannot_hold() {
 }
 
 /// The JSON and binary chunks of a GLB.
-fn split_glb(glb: &[u8]) -> (Value, Vec<u8>) {
+pub(super) fn split_glb(glb: &[u8]) -> (Value, Vec<u8>) {
     let json_len = u32::from_le_bytes(glb[12..16].try_into().unwrap()) as usize;
     let json = serde_json::from_slice(&glb[20..20 + json_len]).unwrap();
     let bin = glb[20 + json_len + 8..].to_vec();
     (json, bin)
 }
 
-fn join_glb(json: &Value, bin: &[u8]) -> Vec<u8> {
+pub(super) fn join_glb(json: &Value, bin: &[u8]) -> Vec<u8> {
     crate::scene::export::glb_container(&serde_json::to_vec(json).unwrap(), bin).unwrap()
 }
 

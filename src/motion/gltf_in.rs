@@ -30,6 +30,29 @@ const FORMAT: &str = "glTF";
 
 /// Read `bytes` (a `.glb` or `.gltf` named `file` in errors) as a source clip.
 pub fn read(file: &str, bytes: &[u8]) -> Result<MotionClip, AnimFileError> {
+    read_rig(file, bytes).map(|(clip, _)| clip)
+}
+
+/// Where a clip's joints sit in the file's node tree, and the file's buffers: what writing
+/// motion back onto the file's own nodes needs ([`super::gltf_rig`]).
+#[derive(Clone, Debug)]
+pub struct RigNodes {
+    /// The node of each clip joint, in clip order.
+    pub joints: Vec<usize>,
+    /// Every node's parent node.
+    pub parents: Vec<Option<usize>>,
+    /// Every node's rest transform: translation, rotation (normalised), scale.
+    pub rest: Vec<(Vec3, Quat, Vec3)>,
+    /// Every node, parents before their children.
+    pub topo: Vec<usize>,
+    /// Every node's name, `node[i]` when it has none.
+    pub names: Vec<String>,
+    /// The file's buffers, loaded (the GLB's BIN chunk, decoded `data:` URIs).
+    pub buffers: Vec<Vec<u8>>,
+}
+
+/// [`read`], with where the clip's joints are in the file ([`RigNodes`]).
+pub fn read_rig(file: &str, bytes: &[u8]) -> Result<(MotionClip, RigNodes), AnimFileError> {
     let err = |kind| AnimFileError::new(file, kind);
     let (doc, buffers) = crate::scene::import::gltf_document(file, bytes).map_err(|e| {
         let text = e.to_string();
@@ -42,13 +65,26 @@ pub fn read(file: &str, bytes: &[u8]) -> Result<MotionClip, AnimFileError> {
             message,
         })
     })?;
-    Reader {
+    let reader = Reader {
         doc: &doc,
         buffers: &buffers,
-    }
-    .clip()
-    .map_err(err)
+    };
+    let (clip, joints, parents, rest) = reader.clip().map_err(err)?;
+    let topo = reader.topological(&parents);
+    let names = (0..parents.len()).map(|i| reader.name(i)).collect();
+    let nodes = RigNodes {
+        joints,
+        topo,
+        names,
+        parents,
+        rest: rest.iter().map(|t| (t.t, t.r, t.s)).collect(),
+        buffers,
+    };
+    Ok((clip, nodes))
 }
+
+/// A clip, the node of each of its joints, every node's parent and rest transform.
+type ClipNodes = (MotionClip, Vec<usize>, Vec<Option<usize>>, Vec<Trs>);
 
 struct Reader<'a> {
     doc: &'a Document,
@@ -82,7 +118,7 @@ impl Reader<'_> {
             .unwrap_or_else(|| format!("node[{node}]"))
     }
 
-    fn clip(&self) -> Result<MotionClip, Kind> {
+    fn clip(&self) -> Result<ClipNodes, Kind> {
         let n = self.doc.nodes().len();
         let parents = self.parents()?;
         let root_of = |mut j: usize, is_joint: &dyn Fn(usize) -> bool| {
@@ -366,7 +402,7 @@ impl Reader<'_> {
             });
         }
         let index_of = |node: usize| order.iter().position(|&j| j == node);
-        Ok(MotionClip {
+        let clip = MotionClip {
             fps,
             joint_names: order.iter().map(|&j| self.name(j)).collect(),
             parents: order
@@ -384,7 +420,8 @@ impl Reader<'_> {
                 .collect(),
             bind,
             frames: out,
-        })
+        };
+        Ok((clip, order, parents, rest))
     }
 
     /// Each node's parent; a node reached twice is refused (the nodes must form trees).

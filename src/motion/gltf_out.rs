@@ -22,7 +22,7 @@ use glam::{Affine3A, Quat, Vec3};
 use serde_json::{Value, json};
 
 // glTF 2.0 §5.1.3 (accessor component types) and §5.11.5 (buffer-view targets).
-const FLOAT: u32 = 5126;
+pub(super) const FLOAT: u32 = 5126;
 const UNSIGNED_BYTE: u32 = 5121;
 const UNSIGNED_INT: u32 = 5125;
 const ARRAY_BUFFER: u32 = 34962;
@@ -56,6 +56,13 @@ pub enum GltfWriteError {
     Furniture(String),
     #[error("{0}")]
     Container(String),
+    /// The input file cannot carry the motion (`motion::gltf_rig`); names the node or image.
+    #[error("{file}: {what}: {message}")]
+    Input {
+        file: String,
+        what: String,
+        message: String,
+    },
 }
 
 /// The clip as one GLB: `poses` of `skeleton` at `fps`, with `furniture` (the target scene's
@@ -344,16 +351,16 @@ fn octahedron(b: &mut Bones, from: Vec3, to: Vec3, joint: u8) {
 }
 
 /// The buffer, views and accessors being appended to.
-struct Writer {
-    bin: Vec<u8>,
-    views: Vec<Value>,
-    accessors: Vec<Value>,
+pub(super) struct Writer {
+    pub(super) bin: Vec<u8>,
+    pub(super) views: Vec<Value>,
+    pub(super) accessors: Vec<Value>,
 }
 
 impl Writer {
     /// Append a buffer view holding `bytes`, 4-aligned (glTF 2.0 §3.6.2.4: every accessor
     /// here has 4-byte components or 4-byte elements).
-    fn view(&mut self, target: Option<u32>, bytes: &[u8]) -> usize {
+    pub(super) fn view(&mut self, target: Option<u32>, bytes: &[u8]) -> usize {
         while !self.bin.len().is_multiple_of(4) {
             self.bin.push(0);
         }
@@ -368,24 +375,24 @@ impl Writer {
         self.views.len() - 1
     }
 
-    fn accessor(&mut self, a: Value) -> usize {
+    pub(super) fn accessor(&mut self, a: Value) -> usize {
         self.accessors.push(a);
         self.accessors.len() - 1
     }
 }
 
-fn take_array(doc: &mut Value, key: &str) -> Vec<Value> {
+pub(super) fn take_array(doc: &mut Value, key: &str) -> Vec<Value> {
     match doc.get_mut(key).map(Value::take) {
         Some(Value::Array(a)) => a,
         _ => Vec::new(),
     }
 }
 
-fn f32_bytes(values: &[f32]) -> Vec<u8> {
+pub(super) fn f32_bytes(values: &[f32]) -> Vec<u8> {
     values.iter().flat_map(|v| v.to_le_bytes()).collect()
 }
 
-fn vec3_bytes(values: &[Vec3]) -> Vec<u8> {
+pub(super) fn vec3_bytes(values: &[Vec3]) -> Vec<u8> {
     values
         .iter()
         .flat_map(|v| v.to_array())

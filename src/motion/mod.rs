@@ -20,6 +20,7 @@ pub mod euler;
 pub mod fbx_in;
 pub mod gltf_in;
 pub mod gltf_out;
+pub mod gltf_rig;
 pub mod hierarchy;
 pub mod json;
 pub mod limits;
@@ -37,6 +38,8 @@ pub(crate) fn proptest_cases(default: u32) -> u32 {
 
 #[cfg(test)]
 mod anim_tests;
+#[cfg(test)]
+mod gltf_rig_tests;
 #[cfg(test)]
 mod mapping_tests;
 #[cfg(test)]

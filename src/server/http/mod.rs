@@ -21,6 +21,7 @@ use super::input::{MAX_JOINTS, bvh_height, plausible_height};
 use super::layers;
 use crate::motion::bvh::{self, BvhImport};
 use crate::motion::clip::MotionClip;
+use crate::motion::gltf_out::GltfWriteError;
 use crate::motion::rig::SourceRig;
 use crate::scene::import::Format;
 use crate::scene::{Label, Mesh};
@@ -352,9 +353,17 @@ struct ClipIn {
     poses: Vec<Pose>,
     fps: f32,
     height: Option<f32>,
-    /// A BVH body's rig, to answer on.
-    rig: Option<SourceRig>,
+    /// A BVH body's rig or a glTF body's character, to answer on.
+    rig: Option<InputRig>,
     from: ClipFormat,
+}
+
+/// The body's own rig: what `rig=input` answers on.
+enum InputRig {
+    /// A BVH body's joints, offsets and channels (a BVH answer).
+    Bvh(SourceRig),
+    /// A skinned glTF body's nodes, meshes and skin (a GLB answer).
+    Gltf(Box<crate::motion::gltf_rig::GltfRig>),
 }
 
 #[derive(Clone, Copy)]
@@ -373,10 +382,14 @@ const FBX_TYPE: &str = "model/vnd.fbx";
 /// A skinned, animated glTF/GLB body (`motion::gltf_in`), mapped onto the canonical skeleton as
 /// a BVH body is; the height is measured from its bind pose.
 fn gltf_clip(bytes: &[u8]) -> Result<ClipIn, ApiError> {
-    anim_clip(
-        crate::motion::gltf_in::read("body", bytes),
-        ClipFormat::Gltf,
-    )
+    let invalid = |e: &dyn std::fmt::Display| ApiError::invalid("body", e.to_string());
+    let (clip, nodes) = crate::motion::gltf_in::read_rig("body", bytes).map_err(|e| invalid(&e))?;
+    let map = body_map(&clip)?;
+    let rig = crate::motion::gltf_rig::GltfRig::new("body", bytes, &clip, nodes, &map)
+        .map_err(|e| invalid(&e))?;
+    let mut c = clip_in(&clip, &map, ClipFormat::Gltf);
+    c.rig = Some(InputRig::Gltf(Box::new(rig)));
+    Ok(c)
 }
 
 /// An animated FBX skeleton, ASCII or binary (`motion::fbx_in`: units and axes from the file's
@@ -397,16 +410,25 @@ fn anim_clip(
     from: ClipFormat,
 ) -> Result<ClipIn, ApiError> {
     let clip = clip.map_err(|e| ApiError::invalid("body", e.to_string()))?;
-    let map = clip
-        .joint_map(&Default::default())
-        .map_err(|e| ApiError::invalid("body", format!("body: {e}")))?;
-    Ok(ClipIn {
-        poses: clip.to_canonical_poses(&map),
+    let map = body_map(&clip)?;
+    Ok(clip_in(&clip, &map, from))
+}
+
+/// An animation file's joint map, found from its names and hierarchy.
+fn body_map(clip: &MotionClip) -> Result<crate::skeleton::JointMap, ApiError> {
+    clip.joint_map(&Default::default())
+        .map_err(|e| ApiError::invalid("body", format!("body: {e}")))
+}
+
+/// An animation file's clip on the canonical skeleton, its height measured from its bind pose.
+fn clip_in(clip: &MotionClip, map: &crate::skeleton::JointMap, from: ClipFormat) -> ClipIn {
+    ClipIn {
+        poses: clip.to_canonical_poses(map),
         fps: clip.fps,
         height: plausible_height(clip.bind_height()),
         rig: None,
         from,
-    })
+    }
 }
 
 fn bvh_clip(text: &str, p: &RetargetParams) -> Result<ClipIn, ApiError> {
@@ -448,7 +470,7 @@ fn bvh_clip(text: &str, p: &RetargetParams) -> Result<ClipIn, ApiError> {
         poses,
         fps,
         height,
-        rig: Some(SourceRig::new(file, import, &clip, map)),
+        rig: Some(InputRig::Bvh(SourceRig::new(file, import, &clip, map))),
         from: ClipFormat::Bvh,
     })
 }
@@ -686,7 +708,8 @@ async fn retarget(
             (Some("input"), None) => {
                 return Err(ApiError::invalid(
                     "rig",
-                    "'input' needs a BVH body (a JSON clip is on the canonical skeleton)",
+                    "'input' needs a BVH or skinned glTF body (a JSON or FBX clip is on the \
+                     canonical skeleton)",
                 ));
             }
             (Some(o), _) => {
@@ -740,19 +763,33 @@ async fn retarget(
         let poses: Vec<Pose> = out.iter().map(|o| o.pose).collect();
         let skeleton = Skeleton::new(height);
         let mut buf = Vec::new();
+        let globals: Vec<_> = out.iter().map(|o| o.global).collect();
+        let input_rig = clip.rig.as_ref().filter(|_| on_input_rig);
         let ctype = if wants_glb(&headers) {
-            buf = crate::motion::gltf_out::write_glb(&skeleton, fps, &poses, target_scene.meshes())
-                .map_err(|e| ApiError::internal(format!("writing GLB: {e}")))?;
+            buf = match input_rig {
+                // The body's own character; what it cannot carry (a texture file) is its fault.
+                Some(InputRig::Gltf(r)) => r
+                    .write_glb(&globals, fps, target_scene.meshes())
+                    .map_err(|e| match e {
+                        GltfWriteError::Input { .. } => ApiError::invalid("body", e.to_string()),
+                        e => ApiError::internal(format!("writing GLB: {e}")),
+                    })?,
+                _ => crate::motion::gltf_out::write_glb(
+                    &skeleton,
+                    fps,
+                    &poses,
+                    target_scene.meshes(),
+                )
+                .map_err(|e| ApiError::internal(format!("writing GLB: {e}")))?,
+            };
             GLB_TYPE
         } else if wants_bvh(&headers) {
-            match clip.rig.as_ref().filter(|_| on_input_rig) {
-                Some(r) => {
-                    let globals: Vec<_> = out.iter().map(|o| o.global).collect();
-                    r.write(&globals, fps)
-                        .map_err(|e| ApiError::internal(format!("writing BVH: {e}")))?
-                        .write(&mut buf)
-                }
-                None => bvh::write_canonical(
+            match input_rig {
+                Some(InputRig::Bvh(r)) => r
+                    .write(&globals, fps)
+                    .map_err(|e| ApiError::internal(format!("writing BVH: {e}")))?
+                    .write(&mut buf),
+                _ => bvh::write_canonical(
                     &skeleton,
                     fps,
                     &poses,
