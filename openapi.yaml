@@ -74,7 +74,8 @@ paths:
         Retarget a whole clip: JSON frames (the motion JSON format), BVH, a skinned GLB or an
         animated FBX skeleton in; JSON,
         BVH or a skinned GLB with the target furniture out by `Accept` (`application/json`,
-        default, `application/x-bvh` or `model/gltf-binary`).
+        default, `application/x-bvh` or `model/gltf-binary`); BVH on a BVH body's own rig and GLB
+        on a glTF body's own character unless `rig=canonical`.
       description: |-
         Session defaults, the same as gRPC `RetargetOptions` and the `retarget` CLI: method
         `faithful`; foot lock on; z = 0 unless `seed`; height measured from the BVH bind pose (or
@@ -162,9 +163,10 @@ paths:
       - name: rig
         in: query
         description: |-
-          The rig of a BVH answer: `input` (default for a BVH body: the body's own joints,
-          hierarchy, OFFSETs and channels, as the `retarget` CLI writes) or `canonical` (the
-          25-joint canonical skeleton; always so for a JSON body).
+          The rig of a BVH or GLB answer: `input` (the default: a BVH body's own joints,
+          hierarchy, OFFSETs and channels in a BVH answer; a glTF body's own nodes, meshes, skins
+          and materials in a GLB answer; as the `retarget` CLI writes) or `canonical` (the
+          25-joint canonical skeleton; always so for a JSON or FBX body).
         required: false
         schema:
           type: string
@@ -203,7 +205,7 @@ paths:
         required: true
       responses:
         '200':
-          description: 'The retargeted clip, one frame per input frame: BVH on the body''s own rig (`rig=input`, the default for a BVH body) or on the canonical skeleton; JSON, or a skinned GLB with the target furniture, on the canonical skeleton'
+          description: 'The retargeted clip, one frame per input frame: BVH on the body''s own rig (`rig=input`, the default for a BVH body) or on the canonical skeleton; a skinned GLB with the target furniture on a glTF body''s own character (its nodes, meshes, skins and materials, `rig=input`, the default for a glTF body) or on the canonical skeleton; JSON on the canonical skeleton'
           headers:
             Warning:
               schema:

@@ -625,7 +625,8 @@ const BVH_TYPE: &str = "application/x-bvh";
 /// Retarget a whole clip: JSON frames (the motion JSON format), BVH, a skinned GLB or an
 /// animated FBX skeleton in; JSON,
 /// BVH or a skinned GLB with the target furniture out by `Accept` (`application/json`,
-/// default, `application/x-bvh` or `model/gltf-binary`).
+/// default, `application/x-bvh` or `model/gltf-binary`); BVH on a BVH body's own rig and GLB
+/// on a glTF body's own character unless `rig=canonical`.
 ///
 /// Session defaults, the same as gRPC `RetargetOptions` and the `retarget` CLI: method
 /// `faithful`; foot lock on; z = 0 unless `seed`; height measured from the BVH bind pose (or
@@ -640,7 +641,7 @@ const BVH_TYPE: &str = "application/x-bvh";
         content((MotionJson = "application/json"), ("application/x-bvh"), ("text/plain"), ("model/gltf-binary"), ("model/vnd.fbx"), ("application/octet-stream"))
     ),
     responses(
-        (status = 200, description = "The retargeted clip, one frame per input frame: BVH on the body's own rig (`rig=input`, the default for a BVH body) or on the canonical skeleton; JSON, or a skinned GLB with the target furniture, on the canonical skeleton",
+        (status = 200, description = "The retargeted clip, one frame per input frame: BVH on the body's own rig (`rig=input`, the default for a BVH body) or on the canonical skeleton; a skinned GLB with the target furniture on a glTF body's own character (its nodes, meshes, skins and materials, `rig=input`, the default for a glTF body) or on the canonical skeleton; JSON on the canonical skeleton",
             content(("application/json"), ("application/x-bvh"), ("model/gltf-binary")),
             headers(("Warning" = String, description = "What to check in the result, as `199 interfacerays \"text\"` (e.g. seated frames with no seat under them in the source scene); the text of the CLI's warning and of RetargetClipResponse.warnings"))),
         (status = 400, description = "Malformed request, a bad query parameter or a pose outside the limits (the field names what)", body = Problem, content_type = "application/problem+json"),

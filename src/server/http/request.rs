@@ -148,9 +148,10 @@ pub struct RetargetParams {
     /// BVH up axis: `y` (default) or `z`.
     #[param(pattern = "^[yYzZ]$")]
     pub bvh_up: Option<String>,
-    /// The rig of a BVH answer: `input` (default for a BVH body: the body's own joints,
-    /// hierarchy, OFFSETs and channels, as the `retarget` CLI writes) or `canonical` (the
-    /// 25-joint canonical skeleton; always so for a JSON body).
+    /// The rig of a BVH or GLB answer: `input` (the default: a BVH body's own joints,
+    /// hierarchy, OFFSETs and channels in a BVH answer; a glTF body's own nodes, meshes, skins
+    /// and materials in a GLB answer; as the `retarget` CLI writes) or `canonical` (the
+    /// 25-joint canonical skeleton; always so for a JSON or FBX body).
     pub rig: Option<String>,
     /// JSON answers only: add per frame gRPC's `source_contacts` and `remapped_contacts`
     /// (`[{effector, label}]`, the six effectors, label `null` out of contact) and `metrics`:
