@@ -108,7 +108,7 @@ type ReadClip = (Vec<Pose>, f32, Option<f32>, Option<InputRig>);
 /// The input's own rig, to answer on.
 enum InputRig {
     /// A BVH file's joints, offsets and channels.
-    Bvh(crate::motion::rig::SourceRig),
+    Bvh(Box<crate::motion::rig::SourceRig>),
     /// A skinned glTF's nodes, meshes and skin.
     Gltf(Box<crate::motion::gltf_rig::GltfRig>),
 }
@@ -180,7 +180,7 @@ fn read_clip(a: &Args) -> anyhow::Result<ReadClip> {
     let height = crate::server::wire::bvh_height(&file, &import);
     let fps = file.fps();
     let rig = crate::motion::rig::SourceRig::new(file, import, &clip, map);
-    Ok((poses, fps, height, Some(InputRig::Bvh(rig))))
+    Ok((poses, fps, height, Some(InputRig::Bvh(Box::new(rig)))))
 }
 
 /// `--joint SRC=CANONICAL` values as (source, canonical) pairs, in the order given.

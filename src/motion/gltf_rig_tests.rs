@@ -35,7 +35,7 @@ fn push_floats(
     ty: &str,
     count: usize,
 ) -> usize {
-    while bin.len() % 4 != 0 {
+    while !bin.len().is_multiple_of(4) {
         bin.push(0);
     }
     let views = doc["bufferViews"].as_array_mut().unwrap();

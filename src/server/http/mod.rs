@@ -361,7 +361,7 @@ struct ClipIn {
 /// The body's own rig: what `rig=input` answers on.
 enum InputRig {
     /// A BVH body's joints, offsets and channels (a BVH answer).
-    Bvh(SourceRig),
+    Bvh(Box<SourceRig>),
     /// A skinned glTF body's nodes, meshes and skin (a GLB answer).
     Gltf(Box<crate::motion::gltf_rig::GltfRig>),
 }
@@ -470,7 +470,9 @@ fn bvh_clip(text: &str, p: &RetargetParams) -> Result<ClipIn, ApiError> {
         poses,
         fps,
         height,
-        rig: Some(InputRig::Bvh(SourceRig::new(file, import, &clip, map))),
+        rig: Some(InputRig::Bvh(Box::new(SourceRig::new(
+            file, import, &clip, map,
+        )))),
         from: ClipFormat::Bvh,
     })
 }
