@@ -65,6 +65,17 @@ pub enum GltfWriteError {
     },
 }
 
+/// A positive, finite rate and at least one frame: what every animation written needs.
+pub(super) fn check_clip(fps: f32, frames: usize) -> Result<(), GltfWriteError> {
+    if !(fps.is_finite() && fps > 0.0) {
+        return Err(GltfWriteError::Fps { fps });
+    }
+    if frames == 0 {
+        return Err(GltfWriteError::NoFrames);
+    }
+    Ok(())
+}
+
 /// The clip as one GLB: `poses` of `skeleton` at `fps`, with `furniture` (the target scene's
 /// meshes) as static nodes. See the module doc for the layout.
 pub fn write_glb(
@@ -73,12 +84,7 @@ pub fn write_glb(
     poses: &[Pose],
     furniture: &[Mesh],
 ) -> Result<Vec<u8>, GltfWriteError> {
-    if !(fps.is_finite() && fps > 0.0) {
-        return Err(GltfWriteError::Fps { fps });
-    }
-    if poses.is_empty() {
-        return Err(GltfWriteError::NoFrames);
-    }
+    check_clip(fps, poses.len())?;
     if let Some(j) = Joint::ALL
         .into_iter()
         .find(|j| !skeleton.offsets[j.index()].is_finite())

@@ -112,12 +112,7 @@ impl GltfRig {
         fps: f32,
         furniture: &[Mesh],
     ) -> Result<Vec<u8>, GltfWriteError> {
-        if !(fps.is_finite() && fps > 0.0) {
-            return Err(GltfWriteError::Fps { fps });
-        }
-        if poses.is_empty() {
-            return Err(GltfWriteError::NoFrames);
-        }
+        super::gltf_out::check_clip(fps, poses.len())?;
         check_poses(poses)?;
         let mut doc = self.json.clone();
         self.check_images(&doc)?;
