@@ -303,12 +303,17 @@ fn posture_change(
     scene: &Scene,
     out: &[GlobalPose],
 ) -> Option<[fidelity::Posture; 2]> {
-    let seated: Vec<bool> = src.contacts.iter().map(fidelity::sits).collect();
-    let n = out.len().min(seated.len());
-    let a = fidelity::Posture::of(&src.scene, &src.global, &seated)?;
-    let b = fidelity::Posture::of(scene, &out[..n], &seated[..n])?;
+    let a = posture_on(src, &src.scene, &src.global)?;
+    let b = posture_on(src, scene, out)?;
     acc.add(&a, &b);
     Some([a, b])
+}
+
+/// The seated posture of `poses` on `scene`, over the frames where the source clip `src` sits.
+fn posture_on(src: &EvalClip, scene: &Scene, poses: &[GlobalPose]) -> Option<fidelity::Posture> {
+    let seated: Vec<bool> = src.contacts.iter().map(fidelity::sits).collect();
+    let n = poses.len().min(seated.len());
+    fidelity::Posture::of(scene, &poses[..n], &seated[..n])
 }
 
 /// Run `r` on every pair (source clip → target scene) and compare with the ground truth.
@@ -357,9 +362,7 @@ pub fn eval_paired(
                 &o.global,
             )
         {
-            let seated: Vec<bool> = p.source.contacts.iter().map(fidelity::sits).collect();
-            let n = gt.len().min(seated.len());
-            let truth = fidelity::Posture::of(&gt.scene, &gt.global[..n], &seated[..n]);
+            let truth = posture_on(&p.source, &gt.scene, &gt.global);
             let id = p.source.meta.id as usize / 2;
             if let Some(c) = truth.and_then(|t| PostureOutlier::of(id, rule, [&a, &b, &t])) {
                 m.posture_outliers.push(c);

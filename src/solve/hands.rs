@@ -138,6 +138,27 @@ mod tests {
     use super::*;
     use crate::sensing::rays::MISS_POINT;
 
+    /// [`hand_target`] at the default root and correspondence radius.
+    fn target(
+        hand: Vec3,
+        src: &InterFaceRays,
+        tar: &InterFaceRays,
+        from: Label,
+        to: Label,
+    ) -> Option<Vec3> {
+        let root = Root::default();
+        hand_target(
+            hand,
+            src,
+            tar,
+            &root,
+            from,
+            to,
+            CORRESPONDENCE_RADIUS,
+            &mut Vec::new(),
+        )
+    }
+
     fn rays(points: &[(usize, Vec3, Label)]) -> InterFaceRays {
         let mut r = InterFaceRays {
             points: [MISS_POINT; RAY_COUNT],
@@ -179,7 +200,6 @@ mod tests {
 
     #[test]
     fn a_raised_desk_raises_the_hand_by_the_same_amount() {
-        let root = Root::default();
         let pts: Vec<_> = (0..5)
             .map(|i| (i, Vec3::new(0.1 * i as f32, 0.75, 0.5), Label::Desk))
             .collect();
@@ -188,18 +208,7 @@ mod tests {
             .map(|&(i, p, l)| (i, p + Vec3::Y * 0.2, l))
             .collect();
         let hand = Vec3::new(0.12, 0.78, 0.5);
-        let mut s = Vec::new();
-        let t = hand_target(
-            hand,
-            &rays(&pts),
-            &rays(&up),
-            &root,
-            Label::Desk,
-            Label::Desk,
-            CORRESPONDENCE_RADIUS,
-            &mut s,
-        )
-        .unwrap();
+        let t = target(hand, &rays(&pts), &rays(&up), Label::Desk, Label::Desk).unwrap();
         assert!((t - (hand + Vec3::Y * 0.2)).length() < 1e-5, "{t}");
     }
 
@@ -216,56 +225,18 @@ mod tests {
 
     #[test]
     fn remapped_labels_pair_desk_with_board_and_nothing_else() {
-        let root = Root::default();
         let src = rays(&[(3, Vec3::new(0.0, 0.75, 0.4), Label::Desk)]);
         let tar = rays(&[(3, Vec3::new(0.0, 1.2, 0.6), Label::Board)]);
         let hand = Vec3::new(0.0, 0.8, 0.4);
-        let mut s = Vec::new();
-        assert!(
-            hand_target(
-                hand,
-                &src,
-                &tar,
-                &root,
-                Label::Desk,
-                Label::Desk,
-                CORRESPONDENCE_RADIUS,
-                &mut s
-            )
-            .is_none()
-        );
-        let t = hand_target(
-            hand,
-            &src,
-            &tar,
-            &root,
-            Label::Desk,
-            Label::Board,
-            CORRESPONDENCE_RADIUS,
-            &mut s,
-        )
-        .unwrap();
+        assert!(target(hand, &src, &tar, Label::Desk, Label::Desk).is_none());
+        let t = target(hand, &src, &tar, Label::Desk, Label::Board).unwrap();
         assert!((t - Vec3::new(0.0, 1.25, 0.6)).length() < 1e-5);
     }
 
     #[test]
     fn nothing_near_the_hand_gives_no_target() {
-        let root = Root::default();
         let src = rays(&[(0, Vec3::new(2.0, 0.75, 0.0), Label::Desk)]);
-        let mut s = Vec::new();
-        assert!(
-            hand_target(
-                Vec3::ZERO,
-                &src,
-                &src,
-                &root,
-                Label::Desk,
-                Label::Desk,
-                CORRESPONDENCE_RADIUS,
-                &mut s
-            )
-            .is_none()
-        );
+        assert!(target(Vec3::ZERO, &src, &src, Label::Desk, Label::Desk).is_none());
         assert!(eq12(&[]).is_none());
     }
 
