@@ -192,7 +192,7 @@ paths:
         schema:
           type: boolean
       requestBody:
-        description: 'The source clip: motion JSON (canonical poses), a BVH file of any supported rig, a skinned and animated GLB, or an FBX file (ASCII or binary 7.x) with an animated skeleton, its units and axes from the file''s own settings (docs/FORMATS.md). `application/octet-stream` is read as a GLB or an FBX by the body''s magic (`glTF`, `Kaydara FBX Binary`, or an ASCII FBX''s `; FBX` header)'
+        description: 'The source clip: motion JSON (canonical poses), a BVH file of any supported rig, a skinned and animated GLB, or an FBX file (ASCII or binary 7.x) with an animated skeleton, its units and axes from the file''s own settings (docs/FORMATS.md). `application/octet-stream` is read as a GLB or an FBX by the body''s magic (`glTF`, `Kaydara FBX Binary`, or an ASCII FBX''s `; FBX` header); `text/plain` is a BVH unless it begins with that ASCII FBX header'
         content:
           application/json:
             schema:
@@ -303,7 +303,7 @@ paths:
           type: string
           pattern: ^(gltf|unity|unreal|GLTF|UNITY|UNREAL)$
       requestBody:
-        description: 'A GLB, a glTF with embedded buffers, an OBJ, an FBX (ASCII or binary 7.x; units and axes from the file''s own settings, so `unit_scale` and `up_axis` other than 1 and `y` are refused), or a mesh JSON document. `application/octet-stream` (or no type) is read as the bytes show: the GLB magic, `Kaydara FBX Binary` or an ASCII FBX''s `; FBX` header, a JSON object, an OBJ statement'
+        description: 'A GLB, a glTF with embedded buffers, an OBJ, an FBX (ASCII or binary 7.x; units and axes from the file''s own settings, so `unit_scale` and `up_axis` other than 1 and `y` are refused), or a mesh JSON document. `application/octet-stream` (or no type) is read as the bytes show: the GLB magic, `Kaydara FBX Binary` or an ASCII FBX''s `; FBX` header, a JSON object, an OBJ statement; `text/plain` is an OBJ unless it begins with that ASCII FBX header'
         content:
           application/json:
             schema:

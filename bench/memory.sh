@@ -38,13 +38,13 @@ pid=$!
 for _ in $(seq 200); do curl -fs "http://$HTTP/readyz" > /dev/null 2>&1 && break; sleep 0.1; done
 rss() { awk -v k="$1" '$1 == k":" { print $2 }' "/proc/$pid/status"; }
 idle=$(rss VmRSS)
-echo "idle: RSS $((idle / 1024)) MB"
+echo "idle: RSS $((idle / 1024)) MiB"
 for f in "$dir"/scene-*.obj; do
     curl -fs -X POST --data-binary @"$f" -H 'content-type: model/obj' \
         "http://$HTTP/v1/scenes?label=chair" > /dev/null
 done
 scenes=$(rss VmRSS)
-echo "$SCENES scenes of $(grep -c '^f' "$dir/scene-0.obj") triangles cached: RSS $((scenes / 1024)) MB ($(((scenes - idle) / 1024 / SCENES)) MB per scene)"
+echo "$SCENES scenes of $(grep -c '^f' "$dir/scene-0.obj") triangles cached: RSS $((scenes / 1024)) MiB ($(((scenes - idle) / 1024 / SCENES)) MiB per scene)"
 "$BIN" load --addr "http://$GRPC" --metrics "http://$HTTP/metrics" --server-pid "$pid" \
     --sessions "$SESSIONS" --fps "$FPS" --seconds "$DURATION" --require-all > "$dir/load.txt" &
 load=$!
@@ -53,6 +53,6 @@ open=$(rss VmRSS)
 wait "$load" || { cat "$dir/load.txt"; exit 1; }
 after=$(rss VmRSS)
 peak=$(rss VmHWM)
-echo "$SESSIONS sessions open: RSS $((open / 1024)) MB, $(((open - scenes) / SESSIONS)) kB per session"
-echo "after they closed: RSS $((after / 1024)) MB; peak (VmHWM) $((peak / 1024)) MB"
+echo "$SESSIONS sessions open: RSS $((open / 1024)) MiB, $(((open - scenes) / SESSIONS)) KiB per session"
+echo "after they closed: RSS $((after / 1024)) MiB; peak (VmHWM) $((peak / 1024)) MiB"
 grep -A2 "^streams" "$dir/load.txt"

@@ -1782,6 +1782,12 @@ async fn fbx_scenes_over_rest_by_type_or_by_their_header() {
     let maya = fbx_sample("ufbx/cube_anim.fbx");
     let r = put("application/octet-stream", maya.clone(), "?label=desk").await;
     assert_eq!(r.status(), 201, "{:?}", r.text().await);
+    let v: serde_json::Value = r.json().await.unwrap();
+    // Sent as text, it is still FBX by its header (read as OBJ, it would have no triangles).
+    let r = put("text/plain", maya.clone(), "?label=desk").await;
+    assert_eq!(r.status(), 200, "{:?}", r.text().await);
+    let t: serde_json::Value = r.json().await.unwrap();
+    assert_eq!(t["id"], v["id"], "{t}");
     // Without a label, the error names the node; truncated or not FBX, the body.
     let detail = problem_detail(put("model/vnd.fbx", maya, "").await, "body").await;
     assert!(detail.contains("pCube1"), "{detail}");
@@ -1831,9 +1837,11 @@ async fn fbx_clips_over_rest_by_type_or_by_their_header() {
     // An animated mesh without a skeleton, a truncated file, and bytes that are no FBX.
     let post_clip = |ct: &'static str, body: Vec<u8>| post(url.clone(), ct, body, None);
     let cube = fbx_sample("ufbx/cube_anim.fbx");
-    let detail = problem_detail(post_clip("application/octet-stream", cube).await, "body").await;
-    assert!(detail.starts_with("body: "), "{detail}");
-    assert!(detail.contains("skeleton"), "{detail}");
+    for ct in ["application/octet-stream", "text/plain"] {
+        let detail = problem_detail(post_clip(ct, cube.clone()).await, "body").await;
+        assert!(detail.starts_with("body: "), "{ct}: {detail}");
+        assert!(detail.contains("skeleton"), "{ct}: {detail}");
+    }
     let cut = rig[..rig.len() / 2].to_vec();
     let detail = problem_detail(post_clip("model/vnd.fbx", cut).await, "body").await;
     assert!(detail.starts_with("body: "), "{detail}");

@@ -179,6 +179,8 @@ fn scene_upload(headers: &HeaderMap, p: &SceneParams, body: Bytes) -> Result<Upl
     let format = match ct.as_str() {
         "model/gltf-binary" => Some(Format::Glb),
         "model/gltf+json" => Some(Format::Gltf),
+        // ASCII FBX is text too; its `; FBX` header tells it from an OBJ.
+        "text/plain" if is_fbx(&body) => Some(Format::Fbx),
         "model/obj" | "text/plain" => Some(Format::Obj),
         FBX_TYPE => Some(Format::Fbx),
         "application/json" => {
@@ -278,7 +280,7 @@ fn fbx_in_its_own_units(p: &SceneParams) -> Result<(), ApiError> {
     path = "/v1/scenes",
     params(SceneParams),
     request_body(
-        description = "A GLB, a glTF with embedded buffers, an OBJ, an FBX (ASCII or binary 7.x; units and axes from the file's own settings, so `unit_scale` and `up_axis` other than 1 and `y` are refused), or a mesh JSON document. `application/octet-stream` (or no type) is read as the bytes show: the GLB magic, `Kaydara FBX Binary` or an ASCII FBX's `; FBX` header, a JSON object, an OBJ statement",
+        description = "A GLB, a glTF with embedded buffers, an OBJ, an FBX (ASCII or binary 7.x; units and axes from the file's own settings, so `unit_scale` and `up_axis` other than 1 and `y` are refused), or a mesh JSON document. `application/octet-stream` (or no type) is read as the bytes show: the GLB magic, `Kaydara FBX Binary` or an ASCII FBX's `; FBX` header, a JSON object, an OBJ statement; `text/plain` is an OBJ unless it begins with that ASCII FBX header",
         content(
             ("model/gltf-binary"),
             ("model/gltf+json"),
@@ -639,7 +641,7 @@ const BVH_TYPE: &str = "application/x-bvh";
     path = "/v1/retarget",
     params(RetargetParams),
     request_body(
-        description = "The source clip: motion JSON (canonical poses), a BVH file of any supported rig, a skinned and animated GLB, or an FBX file (ASCII or binary 7.x) with an animated skeleton, its units and axes from the file's own settings (docs/FORMATS.md). `application/octet-stream` is read as a GLB or an FBX by the body's magic (`glTF`, `Kaydara FBX Binary`, or an ASCII FBX's `; FBX` header)",
+        description = "The source clip: motion JSON (canonical poses), a BVH file of any supported rig, a skinned and animated GLB, or an FBX file (ASCII or binary 7.x) with an animated skeleton, its units and axes from the file's own settings (docs/FORMATS.md). `application/octet-stream` is read as a GLB or an FBX by the body's magic (`glTF`, `Kaydara FBX Binary`, or an ASCII FBX's `; FBX` header); `text/plain` is a BVH unless it begins with that ASCII FBX header",
         content((MotionJson = "application/json"), ("application/x-bvh"), ("text/plain"), ("model/gltf-binary"), ("model/vnd.fbx"), ("application/octet-stream"))
     ),
     responses(
@@ -672,7 +674,7 @@ async fn retarget(
             "model/gltf-binary" | "model/gltf+json" => gltf_clip(&body)?,
             FBX_TYPE => fbx_clip(&body)?,
             "" | "application/octet-stream" if body.starts_with(b"glTF") => gltf_clip(&body)?,
-            "" | "application/octet-stream" if is_fbx(&body) => fbx_clip(&body)?,
+            "" | "application/octet-stream" | "text/plain" if is_fbx(&body) => fbx_clip(&body)?,
             "application/octet-stream" => {
                 return Err(ApiError::invalid(
                     "body",
