@@ -491,27 +491,21 @@ async fn rest_round_trips_in_json_and_bvh() {
     // That GLB in, GLB out: on its own character (`rig=input`, the default: its nodes and mesh,
     // the target furniture added) or on the canonical skeleton (`rig=canonical`).
     let node_count = |glb: &[u8]| gltf::Gltf::from_slice(glb).unwrap().nodes().count();
-    let r = post(
-        url.clone(),
-        "model/gltf-binary",
-        glb.clone(),
-        Some("model/gltf-binary"),
-    )
-    .await;
-    assert_eq!(r.status(), 200);
-    let own = r.bytes().await.unwrap().to_vec();
+    let glb_answer = async |url: String| {
+        let r = post(
+            url,
+            "model/gltf-binary",
+            glb.clone(),
+            Some("model/gltf-binary"),
+        )
+        .await;
+        assert_eq!(r.status(), 200);
+        r.bytes().await.unwrap().to_vec()
+    };
+    let own = glb_answer(url.clone()).await;
     let back = interfacerays::motion::gltf_in::read("response", &own).expect("own GLB back");
     assert_eq!((back.len(), &back.joint_names), (n_in, &clip.joint_names));
-    let canonical_url = format!("{url}&rig=canonical");
-    let r = post(
-        canonical_url,
-        "model/gltf-binary",
-        glb.clone(),
-        Some("model/gltf-binary"),
-    )
-    .await;
-    assert_eq!(r.status(), 200);
-    let canonical = r.bytes().await.unwrap().to_vec();
+    let canonical = glb_answer(format!("{url}&rig=canonical")).await;
     assert_eq!(node_count(&canonical), node_count(&glb));
     assert!(node_count(&own) > node_count(&glb));
     let r = post(url.clone(), "model/gltf-binary", glb, None).await;
