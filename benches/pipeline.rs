@@ -68,7 +68,7 @@ fn pipeline(c: &mut Criterion) {
         });
         let mut out: Vec<Generated> = Vec::new();
         m.generate(&rows, &mut out).unwrap();
-        let iiws: Vec<&[f32]> = out.iter().map(|o| o.iiw.as_slice()).collect();
+        let iiws: Vec<f32> = out.iter().flat_map(|o| o.iiw.iter().copied()).collect();
         g.bench_with_input(BenchmarkId::new("keypose", b), &b, |bench, _| {
             bench.iter(|| {
                 m.key_pose_decoder()

@@ -85,10 +85,15 @@ pub struct Args {
     /// Fail unless every frame sent was answered and no stream ended with an error.
     #[arg(long)]
     pub require_all: bool,
-    /// Fail if the server's RSS after the last step exceeds its RSS after the first (the
-    /// warm-up) by more than this many percent.
+    /// Fail if the server's RSS after the last step exceeds its RSS after the warm-up steps
+    /// by more than this many percent.
     #[arg(long)]
     pub max_rss_growth: Option<f64>,
+    /// Steps that only warm the server up: `--max-rss-growth` counts from its RSS after the
+    /// last of them (allocator arenas and caches take more than a minute to reach their size
+    /// at a high stream count; BENCHMARKS.md).
+    #[arg(long, default_value_t = 1)]
+    pub warm_up_steps: usize,
     /// Run a ghz config file (deploy/ghz/*.json): its data file, stream interval, concurrency,
     /// connections and total or duration. Prints ghz's summary and the per-frame latencies.
     #[arg(long)]
@@ -189,7 +194,7 @@ fn synth_scene(kind: &str, seed: u64) -> anyhow::Result<Vec<u8>> {
 }
 
 /// One step of a run: what its streams measured and what the server and generator used.
-#[derive(Debug, serde::Serialize)]
+#[derive(Debug, Default, serde::Serialize)]
 struct Step {
     streams: usize,
     frames_sent: u64,
@@ -440,17 +445,23 @@ fn checks(a: &Args, steps: &[Step]) -> Vec<String> {
         }
     }
     if let Some(max) = a.max_rss_growth {
-        match (steps.first().and_then(|s| s.server_rss_mb), steps.last().and_then(|s| s.server_rss_mb)) {
-            (Some(first), Some(last)) if steps.len() > 1 => {
+        let w = a.warm_up_steps;
+        let rss = |s: Option<&Step>| s.and_then(|s| s.server_rss_mb);
+        match (rss(steps.get(w.wrapping_sub(1))), rss(steps.last())) {
+            (Some(first), Some(last)) if steps.len() > w => {
                 let growth = (last / first - 1.0) * 100.0;
-                eprintln!("load: server RSS {first:.1} MB after the warm-up step, {last:.1} MB after the last: {growth:+.1} %");
+                eprintln!(
+                    "load: server RSS {first:.1} MB after {w} warm-up step(s), {last:.1} MB \
+                     after the last: {growth:+.1} %"
+                );
                 if growth > max {
                     fails.push(format!("server RSS grew {growth:.1} % (more than {max} %)"));
                 }
             }
-            _ => fails.push(
-                "--max-rss-growth needs two steps or more and the server's RSS (--server-pid or --metrics)".into(),
-            ),
+            _ => fails.push(format!(
+                "--max-rss-growth needs more steps than --warm-up-steps ({w}) and the server's \
+                 RSS (--server-pid or --metrics)"
+            )),
         }
     }
     fails
@@ -469,8 +480,8 @@ fn validate(a: &Args) -> anyhow::Result<()> {
     if !(a.pause.is_finite() && a.pause >= 0.0) {
         bail!("--pause must be zero or more seconds, got {}", a.pause);
     }
-    if a.threads == 0 || a.streams_per_connection == 0 {
-        bail!("--threads and --streams-per-connection must be positive");
+    if a.threads == 0 || a.streams_per_connection == 0 || a.warm_up_steps == 0 {
+        bail!("--threads, --streams-per-connection and --warm-up-steps must be positive");
     }
     if a.max_rss_growth
         .is_some_and(|g| !(g.is_finite() && g >= 0.0))
@@ -728,4 +739,48 @@ async fn run_ghz(a: &Args, path: &std::path::Path, probe: &mut Probe) -> anyhow:
     println!("{HEADER}");
     println!("{}", row(&s));
     Ok(vec![s])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clap::Parser;
+
+    #[derive(Parser)]
+    struct Cli {
+        #[command(flatten)]
+        load: Args,
+    }
+
+    fn args(flags: &[&str]) -> Args {
+        let argv = std::iter::once("load").chain(flags.iter().copied());
+        Cli::try_parse_from(argv).unwrap().load
+    }
+
+    fn steps(rss: &[f64]) -> Vec<Step> {
+        rss.iter()
+            .map(|&r| Step {
+                server_rss_mb: Some(r),
+                ..Default::default()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn rss_growth_counts_from_the_last_warm_up_step() {
+        // A server still warming up over the first two steps, flat after.
+        let rss = steps(&[100.0, 112.0, 115.0, 115.5, 116.0]);
+        let one = checks(&args(&["--max-rss-growth", "5"]), &rss);
+        assert_eq!(one.len(), 1, "{one:?}");
+        assert!(one[0].contains("16.0 %"), "{one:?}");
+        let three = args(&["--max-rss-growth", "5", "--warm-up-steps", "3"]);
+        assert!(checks(&three, &rss).is_empty());
+        let all = args(&["--max-rss-growth", "5", "--warm-up-steps", "5"]);
+        let fails = checks(&all, &rss);
+        assert!(
+            fails[0].contains("more steps than --warm-up-steps (5)"),
+            "{fails:?}"
+        );
+        assert!(validate(&args(&["--warm-up-steps", "0"])).is_err());
+    }
 }

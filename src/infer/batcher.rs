@@ -1,8 +1,10 @@
 //! The cross-session dynamic batcher: rows (one `Condition` per frame) from many sessions go
 //! into one bounded queue; a single owner thread takes what is queued — up to `max_batch`,
 //! waiting at most `max_wait` for more once it has one — runs the generator once on the whole
-//! batch and answers every row on its own `oneshot`. While a batch runs, the next one queues,
-//! so batches grow with load and a lone session pays no wait.
+//! batch, in place, and hands every row back on its own `oneshot`. While a batch runs, the next
+//! one queues, so batches grow with load and a lone session pays no wait. A row is filled where
+//! it is and returned, so its buffers (a condition in, the generated answer out) are reused
+//! frame after frame instead of allocated per frame.
 //!
 //! Shaped like text-embeddings-inference's queue: one owner, per-row responders, rows whose
 //! stream went away are skipped (and counted), the tracing span travels with the row, and the
@@ -60,24 +62,29 @@ pub trait BatchObserver: Send + Sync + 'static {
 pub struct NoObserver;
 impl BatchObserver for NoObserver {}
 
-/// What the owner thread runs on each batch: fill `out` with one result per row, in order.
-pub type RunBatch<I, O> = Box<dyn FnMut(&[&I], &mut Vec<O>) -> Result<(), String> + Send>;
+/// What the owner thread runs on each batch: answer every row in place.
+pub type RunBatch<R> = Box<dyn FnMut(&mut [R]) -> Result<(), String> + Send>;
 
-struct Entry<I, O> {
-    input: I,
+/// Where a queued row's answer goes.
+struct Reply<R> {
     enqueued: Instant,
-    reply: oneshot::Sender<Result<O, BatchError>>,
+    to: oneshot::Sender<Result<R, BatchError>>,
     span: tracing::Span,
 }
 
+struct Entry<R> {
+    row: R,
+    reply: Reply<R>,
+}
+
 /// Handle to the batcher; cheap to clone. The owner thread stops when every handle is gone.
-pub struct Batcher<I, O> {
-    tx: SyncSender<Entry<I, O>>,
+pub struct Batcher<R> {
+    tx: SyncSender<Entry<R>>,
     capacity: usize,
     _owner: Arc<OwnerThread>,
 }
 
-impl<I, O> Clone for Batcher<I, O> {
+impl<R> Clone for Batcher<R> {
     fn clone(&self) -> Self {
         Batcher {
             tx: self.tx.clone(),
@@ -97,9 +104,9 @@ impl Drop for OwnerThread {
     }
 }
 
-impl<I: Send + 'static, O: Send + 'static> Batcher<I, O> {
+impl<R: Send + 'static> Batcher<R> {
     /// Start the owner thread.
-    pub fn new(cfg: BatchConfig, run: RunBatch<I, O>, observer: Arc<dyn BatchObserver>) -> Self {
+    pub fn new(cfg: BatchConfig, run: RunBatch<R>, observer: Arc<dyn BatchObserver>) -> Self {
         let cfg = BatchConfig {
             max_batch: cfg.max_batch.max(1),
             queue_capacity: cfg.queue_capacity.max(1),
@@ -117,15 +124,17 @@ impl<I: Send + 'static, O: Send + 'static> Batcher<I, O> {
         }
     }
 
-    /// Queue a row; the receiver yields its result. Fails at once when the queue is full
+    /// Queue a row; the receiver yields it answered. Fails at once when the queue is full
     /// (load shedding, never an unbounded queue).
-    pub fn submit(&self, input: I) -> Result<oneshot::Receiver<Result<O, BatchError>>, BatchError> {
-        let (reply, rx) = oneshot::channel();
+    pub fn submit(&self, row: R) -> Result<oneshot::Receiver<Result<R, BatchError>>, BatchError> {
+        let (to, rx) = oneshot::channel();
         let entry = Entry {
-            input,
-            enqueued: Instant::now(),
-            reply,
-            span: tracing::Span::current(),
+            row,
+            reply: Reply {
+                enqueued: Instant::now(),
+                to,
+                span: tracing::Span::current(),
+            },
         };
         match self.tx.try_send(entry) {
             Ok(()) => Ok(rx),
@@ -134,34 +143,69 @@ impl<I: Send + 'static, O: Send + 'static> Batcher<I, O> {
         }
     }
 
-    /// Queue a row and wait for its result.
-    pub async fn run(&self, input: I) -> Result<O, BatchError> {
-        self.submit(input)?
-            .await
-            .unwrap_or(Err(BatchError::Stopped))
+    /// Queue a row and wait for it answered.
+    pub async fn run(&self, row: R) -> Result<R, BatchError> {
+        self.submit(row)?.await.unwrap_or(Err(BatchError::Stopped))
     }
 
-    /// Queue a row and block this (non-async) thread until its result.
-    pub fn run_blocking(&self, input: I) -> Result<O, BatchError> {
-        self.submit(input)?
+    /// Queue a row and block this (non-async) thread until it is answered.
+    pub fn run_blocking(&self, row: R) -> Result<R, BatchError> {
+        self.submit(row)?
             .blocking_recv()
             .unwrap_or(Err(BatchError::Stopped))
     }
 }
 
-fn owner_loop<I, O>(
-    rx: Receiver<Entry<I, O>>,
+/// The rows of one batch and where each goes, side by side so that the rows are one slice.
+struct Batch<R> {
+    rows: Vec<R>,
+    replies: Vec<Reply<R>>,
+}
+
+impl<R> Batch<R> {
+    fn push(&mut self, e: Entry<R>) {
+        self.rows.push(e.row);
+        self.replies.push(e.reply);
+    }
+
+    /// Drop the rows whose stream went away (they are not run); how many went.
+    fn drop_closed(&mut self) -> usize {
+        let before = self.rows.len();
+        let mut i = 0;
+        while i < self.rows.len() {
+            if self.replies[i].to.is_closed() {
+                self.rows.swap_remove(i);
+                self.replies.swap_remove(i);
+            } else {
+                i += 1;
+            }
+        }
+        before - self.rows.len()
+    }
+
+    fn fail(&mut self, e: BatchError) {
+        self.rows.clear();
+        for r in self.replies.drain(..) {
+            let _ = r.to.send(Err(e.clone()));
+        }
+    }
+}
+
+fn owner_loop<R>(
+    rx: Receiver<Entry<R>>,
     cfg: BatchConfig,
-    mut run: RunBatch<I, O>,
+    mut run: RunBatch<R>,
     observer: Arc<dyn BatchObserver>,
 ) {
-    let mut batch: Vec<Entry<I, O>> = Vec::with_capacity(cfg.max_batch);
-    let mut out: Vec<O> = Vec::with_capacity(cfg.max_batch);
+    let mut batch = Batch {
+        rows: Vec::with_capacity(cfg.max_batch),
+        replies: Vec::with_capacity(cfg.max_batch),
+    };
     // Block for the first row; None when every handle is gone.
     while let Ok(first) = rx.recv() {
         batch.push(first);
         let deadline = Instant::now() + cfg.max_wait;
-        while batch.len() < cfg.max_batch {
+        while batch.rows.len() < cfg.max_batch {
             match rx.try_recv() {
                 Ok(e) => batch.push(e),
                 Err(_) if cfg.max_wait.is_zero() => break,
@@ -177,49 +221,30 @@ fn owner_loop<I, O>(
                 }
             }
         }
-        // Rows whose stream went away are not run.
-        let before = batch.len();
-        batch.retain(|e| !e.reply.is_closed());
-        if batch.len() < before {
-            observer.dropped(before - batch.len());
+        let dropped = batch.drop_closed();
+        if dropped > 0 {
+            observer.dropped(dropped);
         }
-        if batch.is_empty() {
+        if batch.rows.is_empty() {
             continue;
         }
         let now = Instant::now();
-        for e in &batch {
-            observer.queued(now - e.enqueued);
+        for r in &batch.replies {
+            observer.queued(now - r.enqueued);
         }
-        out.clear();
-        let rows: Vec<&I> = batch.iter().map(|e| &e.input).collect();
-        let span = tracing::debug_span!("batch", rows = rows.len());
-        for e in &batch {
-            span.follows_from(&e.span);
+        let span = tracing::debug_span!("batch", rows = batch.rows.len());
+        for r in &batch.replies {
+            span.follows_from(&r.span);
         }
-        let result = span.in_scope(|| run(&rows, &mut out));
-        drop(rows);
-        observer.batch(batch.len(), now.elapsed());
+        let result = span.in_scope(|| run(&mut batch.rows));
+        observer.batch(batch.rows.len(), now.elapsed());
         match result {
-            Ok(()) if out.len() == batch.len() => {
-                for (e, o) in batch.drain(..).zip(out.drain(..)) {
-                    let _ = e.reply.send(Ok(o));
-                }
-            }
             Ok(()) => {
-                let msg = format!(
-                    "generator returned {} results for {} rows",
-                    out.len(),
-                    batch.len()
-                );
-                for e in batch.drain(..) {
-                    let _ = e.reply.send(Err(BatchError::Failed(msg.clone())));
+                for (row, r) in batch.rows.drain(..).zip(batch.replies.drain(..)) {
+                    let _ = r.to.send(Ok(row));
                 }
             }
-            Err(msg) => {
-                for e in batch.drain(..) {
-                    let _ = e.reply.send(Err(BatchError::Failed(msg.clone())));
-                }
-            }
+            Err(msg) => batch.fail(BatchError::Failed(msg)),
         }
     }
 }
@@ -240,10 +265,10 @@ mod tests {
         }
     }
 
-    fn doubler(delay: Duration) -> RunBatch<u32, u32> {
-        Box::new(move |rows: &[&u32], out: &mut Vec<u32>| {
+    fn doubler(delay: Duration) -> RunBatch<u32> {
+        Box::new(move |rows: &mut [u32]| {
             std::thread::sleep(delay);
-            out.extend(rows.iter().map(|&&r| r * 2));
+            rows.iter_mut().for_each(|r| *r *= 2);
             Ok(())
         })
     }
@@ -325,9 +350,9 @@ mod tests {
 
     #[test]
     fn generator_errors_reach_every_row() {
-        let b: Batcher<u32, u32> = Batcher::new(
+        let b: Batcher<u32> = Batcher::new(
             BatchConfig::default(),
-            Box::new(|_: &[&u32], _: &mut Vec<u32>| Err("boom".to_string())),
+            Box::new(|_: &mut [u32]| Err("boom".to_string())),
             Arc::new(NoObserver),
         );
         assert_eq!(b.run_blocking(1), Err(BatchError::Failed("boom".into())));

@@ -49,6 +49,33 @@ impl Default for Condition {
 }
 
 impl Condition {
+    /// Become a copy of `o`, in the buffers this one already has (`clone` would allocate new
+    /// ones): a batched frame's row is refilled from its session each frame.
+    pub fn copy_from(&mut self, o: &Condition) {
+        let Condition {
+            ray_pos,
+            ray_label_onehot,
+            voxel,
+            cylinder,
+            contact_body,
+            contact_furniture_onehot,
+            prev_key_pose,
+            root_vel_hist,
+            z_iiw,
+            z_key,
+        } = o;
+        self.ray_pos.clone_from(ray_pos);
+        self.ray_label_onehot.clone_from(ray_label_onehot);
+        self.voxel.clone_from(voxel);
+        self.cylinder.clone_from(cylinder);
+        self.contact_body = *contact_body;
+        self.contact_furniture_onehot = *contact_furniture_onehot;
+        self.prev_key_pose = *prev_key_pose;
+        self.root_vel_hist = *root_vel_hist;
+        self.z_iiw.clone_from(z_iiw);
+        self.z_key.clone_from(z_key);
+    }
+
     /// E^pos and the E^label one-hot from the rays cast at this frame's root.
     pub fn set_rays(&mut self, rays: &InterFaceRays) {
         self.ray_pos.clear();

@@ -18,6 +18,7 @@ pub use onnx::{Backend, Decoder, Input};
 
 use crate::sensing::keypose::KEY_POSE_LEN;
 use std::path::{Path, PathBuf};
+use std::sync::Mutex;
 
 /// Root velocities in the history h (paper §3.2), × (dx, dz, dyaw).
 pub const ROOT_VEL_LEN: usize = crate::sensing::root::VELOCITY_HISTORY * 3;
@@ -52,6 +53,15 @@ impl Default for Generated {
     }
 }
 
+/// One frame through a batched generator: its condition in, what the generators made of it
+/// out. Rows travel boxed to the batch and back, so both buffers are reused frame after frame
+/// (`server::engine` keeps the free ones).
+#[derive(Debug, Default)]
+pub struct Row {
+    pub condition: Condition,
+    pub generated: Generated,
+}
+
 /// What a loaded model set is (for `/v1/info`, logs, and what Session must compute).
 #[derive(Clone, Debug)]
 pub struct ModelInfo {
@@ -81,6 +91,14 @@ pub struct Models {
     info: ModelInfo,
     iiw: Option<Decoder>,
     key_pose: Decoder,
+    /// Both decoders' outputs for the batch being run, reused across batches.
+    outputs: Mutex<Outputs>,
+}
+
+#[derive(Default)]
+struct Outputs {
+    iiw: Vec<f32>,
+    key_pose: Vec<f32>,
 }
 
 pub const IIW_FILE: &str = "iiw.onnx";
@@ -143,6 +161,7 @@ impl Models {
             info,
             iiw,
             key_pose,
+            outputs: Mutex::default(),
         })
     }
 
@@ -162,21 +181,27 @@ impl Generator for Models {
 
     fn generate(&self, rows: &[&Condition], out: &mut Vec<Generated>) -> Result<(), InferError> {
         out.resize_with(rows.len(), Generated::default);
-        let mut flat = Vec::new();
-        if let Some(iiw) = &self.iiw {
-            iiw.run(rows, &[], |c| &c.z_iiw, &mut flat)?;
-            for (g, chunk) in out.iter_mut().zip(flat.chunks_exact(iiw.output_len)) {
-                g.iiw.clear();
-                g.iiw.extend_from_slice(chunk);
-            }
-        } else {
-            out.iter_mut().for_each(|g| g.iiw.clear());
+        let mut guard = self
+            .outputs
+            .lock()
+            .map_err(|_| InferError::Backend("decoder outputs poisoned by a panic".into()))?;
+        let Outputs { iiw, key_pose } = &mut *guard;
+        iiw.clear();
+        if let Some(d) = &self.iiw {
+            d.run(rows, &[], |c| &c.z_iiw, iiw)?;
         }
-        let iiw_rows: Vec<&[f32]> = out.iter().map(|g| g.iiw.as_slice()).collect();
-        let mut kp = Vec::new();
-        self.key_pose.run(rows, &iiw_rows, |c| &c.z_key, &mut kp)?;
-        for (g, chunk) in out.iter_mut().zip(kp.chunks_exact(KEY_POSE_LEN)) {
-            g.key_pose.copy_from_slice(chunk);
+        // Ê^IIW goes to the key-pose decoder as the IIW decoder wrote it, rows back to back.
+        self.key_pose.run(rows, iiw, |c| &c.z_key, key_pose)?;
+        let iiw_len = self.iiw.as_ref().map_or(0, |d| d.output_len);
+        for (r, (g, kp)) in out
+            .iter_mut()
+            .zip(key_pose.chunks_exact(KEY_POSE_LEN))
+            .enumerate()
+        {
+            g.iiw.clear();
+            g.iiw
+                .extend_from_slice(iiw.get(r * iiw_len..(r + 1) * iiw_len).unwrap_or(&[]));
+            g.key_pose.copy_from_slice(kp);
         }
         Ok(())
     }

@@ -10,9 +10,10 @@ use crate::sensing::keypose::KEY_POSE_LEN;
 use crate::sensing::rays::RAY_COUNT;
 use crate::sensing::voxel::VOXEL_LEN;
 use crate::skeleton::EFFECTOR_COUNT;
-use ort::session::Session;
 use ort::session::builder::GraphOptimizationLevel;
-use ort::value::TensorRef;
+use ort::session::{Session, SessionInputValue};
+use ort::value::{Shape, TensorRef};
+use smallvec::SmallVec;
 use std::path::{Path, PathBuf};
 use std::sync::{Mutex, OnceLock};
 
@@ -303,12 +304,13 @@ impl Decoder {
         self.inputs.iter().any(|(_, i)| *i == input)
     }
 
-    /// Run a batch. `iiw[r]` is row r's Ê^IIW (only read if the decoder takes it); `z` picks the
-    /// latent of each row. Writes `rows.len() × output_len` values to `out`.
+    /// Run a batch. `iiw` holds the rows' Ê^IIW back to back, as the IIW decoder writes them
+    /// (only read if this decoder takes it); `z` picks the latent of each row. Writes
+    /// `rows.len() × output_len` values to `out`.
     pub fn run(
         &self,
         rows: &[&Condition],
-        iiw: &[&[f32]],
+        iiw: &[f32],
         z: impl Fn(&Condition) -> &[f32],
         out: &mut Vec<f32>,
     ) -> Result<(), InferError> {
@@ -341,7 +343,7 @@ impl Decoder {
                     Input::ContactFurniture => &row.contact_furniture_onehot,
                     Input::PrevKeyPose => &row.prev_key_pose,
                     Input::RootVelHist => &row.root_vel_hist,
-                    Input::Iiw => iiw.get(r).copied().unwrap_or(&[]),
+                    Input::Iiw => iiw.get(r * len..(r + 1) * len).unwrap_or(&[]),
                     Input::Z => z(row),
                 };
                 if *input == Input::Z && src.is_empty() {
@@ -356,20 +358,26 @@ impl Decoder {
                 }
             }
         }
-        let mut values = Vec::with_capacity(self.inputs.len());
+        // Positional, in the session's own input order (`inputs` was read from it): no names
+        // to look up, and the values on the stack.
+        let mut values: SmallVec<[SessionInputValue<'_>; 8]> = SmallVec::new();
         for ((name, input), buf) in self.inputs.iter().zip(buffers.iter()) {
-            let mut shape = Vec::with_capacity(3);
-            shape.push(b);
-            match input {
-                Input::Z => shape.push(latent),
-                _ => shape.extend_from_slice(input.row_shape()),
-            }
+            // [batch, row shape...]: `Shape` keeps up to four dimensions inline, no allocation.
+            let row: &[usize] = match input {
+                Input::Z => std::slice::from_ref(&latent),
+                _ => input.row_shape(),
+            };
+            let shape = Shape::new(
+                std::iter::once(b)
+                    .chain(row.iter().copied())
+                    .map(|d| d as i64),
+            );
             let t = TensorRef::from_array_view((shape, buf.as_slice()))
                 .map_err(|e| err(format!("input {name}: {e}")))?;
-            values.push((name.as_str(), t));
+            values.push(t.into());
         }
         let outputs = session
-            .run(values)
+            .run(&values[..])
             .map_err(|e| err(format!("inference failed: {e}")))?;
         let (shape, data) = outputs[0]
             .try_extract_tensor::<f32>()

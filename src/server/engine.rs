@@ -6,11 +6,12 @@
 //! transport maps them once (docs/ARCHITECTURE.md "Errors").
 
 use super::metrics::Metrics;
-use crate::infer::batcher::{BatchConfig, BatchError, BatchObserver, Batcher};
-use crate::infer::{Condition, Generated, Generator, InferError, ModelInfo};
+use crate::infer::batcher::{BatchConfig, BatchError, BatchObserver, Batcher, RunBatch};
+use crate::infer::{Condition, Generated, Generator, InferError, ModelInfo, Row};
 use crate::retarget::{RetargetError, Session, StepOutput};
 use crate::skeleton::Pose;
-use std::sync::Arc;
+use smallvec::SmallVec;
+use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
 use tokio::sync::Semaphore;
 
@@ -136,10 +137,65 @@ impl FrameTimes {
     }
 }
 
+/// Rows kept for reuse beyond this many are freed: more are in flight only in a burst. A row
+/// at working size is about 33 kB (the rays' 20 kB condition, a 13 kB Ê^IIW), so at most 8.5 MB.
+const SPARE_ROWS: usize = 256;
+
+/// Batch rows not in flight, with their buffers at working size: a frame takes one and gives
+/// it back, so no frame allocates a condition or an answer.
+///
+/// Boxed: rows move through the batcher's bounded channel, one pointer per slot.
+#[allow(clippy::vec_box)]
+#[derive(Clone, Default)]
+struct Spare(Arc<Mutex<Vec<Box<Row>>>>);
+
+impl Spare {
+    fn take(&self) -> Box<Row> {
+        self.0
+            .lock()
+            .ok()
+            .and_then(|mut v| v.pop())
+            .unwrap_or_default()
+    }
+
+    fn give(&self, row: Box<Row>) {
+        if let Ok(mut v) = self.0.lock()
+            && v.len() < SPARE_ROWS
+        {
+            v.push(row);
+        }
+    }
+}
+
+/// The batcher's work: both generators on the batch's conditions, each answer swapped into its
+/// row (the buffers change hands, nothing is copied or allocated once they are at size).
+fn run_rows(model: Arc<dyn Generator>) -> RunBatch<Box<Row>> {
+    let mut out: Vec<Generated> = Vec::new();
+    Box::new(move |rows: &mut [Box<Row>]| {
+        let conditions: SmallVec<[&Condition; 64]> = rows.iter().map(|r| &r.condition).collect();
+        model
+            .generate(&conditions, &mut out)
+            .map_err(|e| e.to_string())?;
+        drop(conditions);
+        if out.len() != rows.len() {
+            return Err(format!(
+                "generator returned {} results for {} rows",
+                out.len(),
+                rows.len()
+            ));
+        }
+        for (row, g) in rows.iter_mut().zip(out.iter_mut()) {
+            std::mem::swap(&mut row.generated, g);
+        }
+        Ok(())
+    })
+}
+
 /// Generators + batcher + compute pool.
 pub struct Engine {
     model: Arc<dyn Generator>,
-    batcher: Batcher<Condition, Generated>,
+    batcher: Batcher<Box<Row>>,
+    spare: Spare,
     compute: Arc<Semaphore>,
     /// Longest wait for a compute thread; beyond it the frame is refused, not answered late.
     max_queue_delay: Duration,
@@ -161,17 +217,11 @@ impl Engine {
         compute: ComputeConfig,
         metrics: Arc<Metrics>,
     ) -> Engine {
-        let m = model.clone();
-        let batcher = Batcher::new(
-            batch,
-            Box::new(move |rows: &[&Condition], out: &mut Vec<Generated>| {
-                m.generate(rows, out).map_err(|e| e.to_string())
-            }),
-            Arc::new(Observe(metrics)),
-        );
+        let batcher = Batcher::new(batch, run_rows(model.clone()), Arc::new(Observe(metrics)));
         Engine {
             model,
             batcher,
+            spare: Spare::default(),
             compute: Arc::new(Semaphore::new(compute.threads.max(1))),
             max_queue_delay: compute.max_queue_delay,
             retry_after: compute.retry_after,
@@ -265,34 +315,39 @@ impl Engine {
         tick: usize,
     ) -> (Option<Box<Session>>, Result<FrameTimes, EngineError>) {
         let t0 = Instant::now();
+        let mut row = self.spare.take();
         let prepared = self
             .compute(move || {
                 let c = match session.tick(tick) {
-                    Some(pose) => session.prepare(&pose).cloned(),
+                    Some(pose) => session.prepare(&pose).map(|c| row.condition.copy_from(c)),
                     None => Err(RetargetError::Order),
                 };
-                (session, c)
+                (session, row, c)
             })
             .await;
-        let (mut session, condition) = match prepared {
-            Ok((s, Ok(c))) => (s, c),
-            Ok((s, Err(e))) => return (Some(s), Err(e.into())),
+        let (mut session, row) = match prepared {
+            Ok((s, r, Ok(()))) => (s, r),
+            Ok((s, row, Err(e))) => {
+                self.spare.give(row);
+                return (Some(s), Err(e.into()));
+            }
             Err(e) => return (None, Err(e)),
         };
         let t1 = Instant::now();
-        let generated = match self.batcher.run(condition).await {
-            Ok(g) => g,
+        let row = match self.batcher.run(row).await {
+            Ok(r) => r,
             Err(e) => return (Some(session), Err(batch_error(e, self.retry_after))),
         };
         let t2 = Instant::now();
         let finished = self
             .compute(move || {
-                let out = session.finish(&generated).map(drop);
-                (session, out)
+                let out = session.finish(&row.generated).map(drop);
+                (session, row, out)
             })
             .await;
         match finished {
-            Ok((s, Ok(()))) => {
+            Ok((s, row, Ok(()))) => {
+                self.spare.give(row);
                 let t3 = Instant::now();
                 let times = FrameTimes {
                     sensing: t1 - t0,
@@ -302,7 +357,10 @@ impl Engine {
                 };
                 (Some(s), Ok(times))
             }
-            Ok((s, Err(e))) => (Some(s), Err(e.into())),
+            Ok((s, row, Err(e))) => {
+                self.spare.give(row);
+                (Some(s), Err(e.into()))
+            }
             Err(e) => (None, Err(e)),
         }
     }
@@ -313,6 +371,7 @@ impl Engine {
         BatchedGenerator {
             model: self.model.clone(),
             batcher: self.batcher.clone(),
+            spare: self.spare.clone(),
         }
     }
 }
@@ -320,7 +379,8 @@ impl Engine {
 /// See [`Engine::batched`].
 pub struct BatchedGenerator {
     model: Arc<dyn Generator>,
-    batcher: Batcher<Condition, Generated>,
+    batcher: Batcher<Box<Row>>,
+    spare: Spare,
 }
 
 impl Generator for BatchedGenerator {
@@ -329,19 +389,102 @@ impl Generator for BatchedGenerator {
     }
 
     fn generate(&self, rows: &[&Condition], out: &mut Vec<Generated>) -> Result<(), InferError> {
-        out.clear();
+        out.resize_with(rows.len(), Generated::default);
         let pending: Vec<_> = rows
             .iter()
-            .map(|&r| self.batcher.submit(r.clone()))
+            .map(|&c| {
+                let mut row = self.spare.take();
+                row.condition.copy_from(c);
+                self.batcher.submit(row)
+            })
             .collect();
-        for p in pending {
-            let g = p
+        for (p, g) in pending.into_iter().zip(out.iter_mut()) {
+            let mut row = p
                 .map_err(|e| InferError::Backend(e.to_string()))?
                 .blocking_recv()
                 .map_err(|_| InferError::Backend("inference batcher stopped".into()))?
                 .map_err(|e| InferError::Backend(e.to_string()))?;
-            out.push(g);
+            std::mem::swap(&mut row.generated, g);
+            self.spare.give(row);
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::retarget::SessionConfig;
+    use crate::retarget::tests::shipped_models;
+    use crate::synth::furniture::{LayoutKind, Split};
+    use crate::synth::sample::sample_clip;
+
+    /// The shipped models; less the last row's answer when `short`.
+    struct Shipped {
+        short: bool,
+    }
+
+    impl Generator for Shipped {
+        fn info(&self) -> &ModelInfo {
+            shipped_models().info()
+        }
+        fn generate(
+            &self,
+            rows: &[&Condition],
+            out: &mut Vec<Generated>,
+        ) -> Result<(), InferError> {
+            shipped_models().generate(rows, out)?;
+            if self.short {
+                out.pop();
+            }
+            Ok(())
+        }
+    }
+
+    #[allow(clippy::vec_box)] // the batcher's row type
+    fn rows(n: usize) -> Vec<Box<Row>> {
+        let s = sample_clip(LayoutKind::ChairDesk, Split::Train, 3).unwrap();
+        let scene = Arc::new(s.scene);
+        let cfg = SessionConfig::new(scene.clone(), scene);
+        let mut session = Session::new(cfg, shipped_models().info()).unwrap();
+        (0..n)
+            .map(|i| {
+                let mut row = Box::<Row>::default();
+                row.condition
+                    .copy_from(session.prepare(&s.clip.poses[i * 10]).unwrap());
+                row
+            })
+            .collect()
+    }
+
+    #[test]
+    fn rows_get_their_own_answers_in_buffers_that_stay_theirs() {
+        let mut batch = rows(3);
+        let conditions: Vec<&Condition> = batch.iter().map(|r| &r.condition).collect();
+        let mut direct = Vec::new();
+        shipped_models().generate(&conditions, &mut direct).unwrap();
+        let mut run = run_rows(Arc::new(Shipped { short: false }));
+        run(&mut batch).unwrap();
+        for (row, want) in batch.iter().zip(&direct) {
+            assert_eq!(row.generated.key_pose, want.key_pose);
+            assert_eq!(row.generated.iiw, want.iiw);
+        }
+        // Run again: the answers are swapped between the rows and the runner's buffers, so
+        // every buffer is one of those already there, none is new.
+        let before: Vec<*const f32> = batch.iter().map(|r| r.generated.iiw.as_ptr()).collect();
+        run(&mut batch).unwrap();
+        run(&mut batch).unwrap();
+        for row in &batch {
+            let p = row.generated.iiw.as_ptr();
+            assert!(before.contains(&p), "a new Ê^IIW buffer after two batches");
+        }
+        assert_eq!(batch[1].generated.key_pose, direct[1].key_pose);
+    }
+
+    #[test]
+    fn a_generator_short_of_answers_fails_the_batch() {
+        let mut batch = rows(2);
+        let err = run_rows(Arc::new(Shipped { short: true }))(&mut batch).unwrap_err();
+        assert_eq!(err, "generator returned 1 results for 2 rows");
     }
 }

@@ -1,0 +1,135 @@
+//! Heap traffic per streamed frame on the server's compute path (`server::engine::Engine::step`:
+//! sensing, the cross-session batcher, both decoders, the solve). The session's condition and
+//! the generated answer travel through the batcher in buffers the stream owns, and the
+//! decoders' batch buffers are their own, so a frame allocates only what tokio needs to hand
+//! work between threads (a blocking task per stage, a oneshot per row) and the answer it
+//! returns. A counting global allocator (this test binary only, one test, so nothing else
+//! allocates meanwhile) counts every thread's allocations.
+//!
+//! It runs on ONNX Runtime, whose own allocations are C++ and not counted here: tract's
+//! activations are Rust allocations and would be measured instead. `.ci/run` sets
+//! IR_ORT_DYLIB and IR_REQUIRE_ORT; without them the test says it was skipped.
+
+mod common;
+
+use common::models_dir;
+use common::rig::fixture;
+use interfacerays::infer::batcher::BatchConfig;
+use interfacerays::infer::{Backend, Generator, Models};
+use interfacerays::motion::bvh::{self, BvhImport};
+use interfacerays::motion::clip::MotionClip;
+use interfacerays::retarget::{Session, SessionOptions};
+use interfacerays::scene::import::{Format, ImportOptions, load_bytes};
+use interfacerays::server::engine::{ComputeConfig, Engine};
+use interfacerays::server::metrics::Metrics;
+use std::alloc::{GlobalAlloc, Layout, System};
+use std::sync::Arc;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::time::Duration;
+
+struct Counting;
+
+static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
+static BYTES: AtomicUsize = AtomicUsize::new(0);
+
+unsafe impl GlobalAlloc for Counting {
+    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        BYTES.fetch_add(l.size(), Ordering::Relaxed);
+        unsafe { System.alloc(l) }
+    }
+    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
+        unsafe { System.dealloc(p, l) }
+    }
+    unsafe fn realloc(&self, p: *mut u8, l: Layout, new: usize) -> *mut u8 {
+        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
+        BYTES.fetch_add(new, Ordering::Relaxed);
+        unsafe { System.realloc(p, l, new) }
+    }
+}
+
+#[global_allocator]
+static COUNTING: Counting = Counting;
+
+const CLIP_FRAMES: usize = 60;
+/// Frames before counting: every reused buffer reaches its working size.
+const WARM_UP: usize = 60;
+const MEASURED: usize = 300;
+/// Bounds per frame. Measured: 28 allocations, 4,992 bytes, all in `ort`'s wrapper (a value
+/// per decoder input and output, two runs) and tokio (two blocking tasks, a oneshot). Before
+/// the rows were reused: 54 allocations, 54,428 bytes (a condition clone, an Ê^IIW, the
+/// decoders' output buffers), and one such buffer alone is over 13 kB.
+const MAX_ALLOCATIONS: f64 = 32.0;
+const MAX_BYTES: f64 = 8.0 * 1024.0;
+
+#[test]
+fn a_streamed_frame_allocates_only_what_tokio_needs() {
+    let Ok(dylib) = std::env::var("IR_ORT_DYLIB") else {
+        assert!(
+            std::env::var_os("IR_REQUIRE_ORT").is_none(),
+            "IR_REQUIRE_ORT is set but IR_ORT_DYLIB is not"
+        );
+        eprintln!("skipped: set IR_ORT_DYLIB to libonnxruntime.so.1.31.1 to count allocations");
+        return;
+    };
+    let dir = tempfile::tempdir().unwrap();
+    let fx = fixture(dir.path(), CLIP_FRAMES);
+    let file = bvh::parse("clip.bvh", &fx.bvh).unwrap();
+    let import = BvhImport::CENTIMETRES;
+    let clip = MotionClip::from_bvh(&file, &import);
+    let poses = clip.to_canonical_poses(&clip.joint_map(&Default::default()).unwrap());
+    let scene =
+        |b: &[u8]| Arc::new(load_bytes("x", b, Format::Glb, &ImportOptions::default()).unwrap());
+    let cfg = SessionOptions {
+        height: interfacerays::server::wire::bvh_height(&file, &import),
+        fps: Some(file.fps()),
+        ..Default::default()
+    }
+    .build(scene(&fx.source_glb), scene(&fx.target_glb))
+    .unwrap();
+    let backend = Backend::OnnxRuntime {
+        dylib: Some(dylib.into()),
+        threads: 1,
+    };
+    let models: Arc<dyn Generator> = Arc::new(Models::load(&models_dir(), &backend).unwrap());
+    let session = Box::new(Session::new(cfg, models.info()).unwrap());
+    let engine = Engine::new(
+        models,
+        BatchConfig::default(),
+        ComputeConfig {
+            threads: 2,
+            max_queue_delay: Duration::from_secs(10),
+            retry_after: Duration::from_secs(1),
+        },
+        Arc::new(Metrics::new()),
+    );
+    let rt = tokio::runtime::Builder::new_multi_thread()
+        .worker_threads(2)
+        .enable_all()
+        .build()
+        .unwrap();
+    let mut session = Some(session);
+    let mut step = |n: usize| {
+        for i in 0..n {
+            let s = session.take().unwrap();
+            let pose = poses[i % poses.len()];
+            let (s, out) = rt.block_on(engine.step(s, pose));
+            std::hint::black_box(out.unwrap());
+            session = s;
+        }
+    };
+    step(WARM_UP);
+    let (a0, b0) = (
+        ALLOCATIONS.load(Ordering::Relaxed),
+        BYTES.load(Ordering::Relaxed),
+    );
+    step(MEASURED);
+    let allocations = (ALLOCATIONS.load(Ordering::Relaxed) - a0) as f64 / MEASURED as f64;
+    let bytes = (BYTES.load(Ordering::Relaxed) - b0) as f64 / MEASURED as f64;
+    eprintln!("per frame: {allocations:.1} allocations, {bytes:.0} bytes");
+    assert!(
+        allocations <= MAX_ALLOCATIONS && bytes <= MAX_BYTES,
+        "a frame made {allocations:.1} allocations of {bytes:.0} bytes \
+         (at most {MAX_ALLOCATIONS} and {MAX_BYTES})"
+    );
+}
