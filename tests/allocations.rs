@@ -1,10 +1,10 @@
 //! Heap traffic per streamed frame on the server's compute path (`server::engine::Engine::step`:
 //! sensing, the cross-session batcher, both decoders, the solve). The session's condition and
 //! the generated answer travel through the batcher in buffers the stream owns, and the
-//! decoders' batch buffers are their own, so a frame allocates only what tokio needs to hand
-//! work between threads (a blocking task per stage, a oneshot per row) and the answer it
-//! returns. A counting global allocator (this test binary only, one test, so nothing else
-//! allocates meanwhile) counts every thread's allocations.
+//! decoders' batch buffers are their own, so a frame allocates only in its dependencies: `ort`'s
+//! wrapper (a value per decoder input and output) and tokio (a blocking task per stage, a
+//! oneshot per row). A counting global allocator (this test binary only, one test, so nothing
+//! else allocates meanwhile) counts every thread's allocations.
 //!
 //! It runs on ONNX Runtime, whose own allocations are C++ and not counted here: tract's
 //! activations are Rust allocations and would be measured instead. `.ci/run` sets
@@ -12,41 +12,17 @@
 
 mod common;
 
+use common::counting::{ALLOCATIONS, BYTES, Counting};
 use common::models_dir;
-use common::rig::fixture;
+use common::rig::fixture_session;
 use interfacerays::infer::batcher::BatchConfig;
 use interfacerays::infer::{Backend, Generator, Models};
-use interfacerays::motion::bvh::{self, BvhImport};
-use interfacerays::motion::clip::MotionClip;
-use interfacerays::retarget::{Session, SessionOptions};
-use interfacerays::scene::import::{Format, ImportOptions, load_bytes};
+use interfacerays::retarget::Session;
 use interfacerays::server::engine::{ComputeConfig, Engine};
 use interfacerays::server::metrics::Metrics;
-use std::alloc::{GlobalAlloc, Layout, System};
 use std::sync::Arc;
-use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::atomic::Ordering;
 use std::time::Duration;
-
-struct Counting;
-
-static ALLOCATIONS: AtomicUsize = AtomicUsize::new(0);
-static BYTES: AtomicUsize = AtomicUsize::new(0);
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        BYTES.fetch_add(l.size(), Ordering::Relaxed);
-        unsafe { System.alloc(l) }
-    }
-    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
-        unsafe { System.dealloc(p, l) }
-    }
-    unsafe fn realloc(&self, p: *mut u8, l: Layout, new: usize) -> *mut u8 {
-        ALLOCATIONS.fetch_add(1, Ordering::Relaxed);
-        BYTES.fetch_add(new, Ordering::Relaxed);
-        unsafe { System.realloc(p, l, new) }
-    }
-}
 
 #[global_allocator]
 static COUNTING: Counting = Counting;
@@ -63,30 +39,12 @@ const MAX_ALLOCATIONS: f64 = 32.0;
 const MAX_BYTES: f64 = 8.0 * 1024.0;
 
 #[test]
-fn a_streamed_frame_allocates_only_what_tokio_needs() {
-    let Ok(dylib) = std::env::var("IR_ORT_DYLIB") else {
-        assert!(
-            std::env::var_os("IR_REQUIRE_ORT").is_none(),
-            "IR_REQUIRE_ORT is set but IR_ORT_DYLIB is not"
-        );
-        eprintln!("skipped: set IR_ORT_DYLIB to libonnxruntime.so.1.31.1 to count allocations");
+fn a_streamed_frame_allocates_only_in_its_dependencies() {
+    let Some(dylib) = common::ort_dylib("count allocations") else {
         return;
     };
     let dir = tempfile::tempdir().unwrap();
-    let fx = fixture(dir.path(), CLIP_FRAMES);
-    let file = bvh::parse("clip.bvh", &fx.bvh).unwrap();
-    let import = BvhImport::CENTIMETRES;
-    let clip = MotionClip::from_bvh(&file, &import);
-    let poses = clip.to_canonical_poses(&clip.joint_map(&Default::default()).unwrap());
-    let scene =
-        |b: &[u8]| Arc::new(load_bytes("x", b, Format::Glb, &ImportOptions::default()).unwrap());
-    let cfg = SessionOptions {
-        height: interfacerays::server::wire::bvh_height(&file, &import),
-        fps: Some(file.fps()),
-        ..Default::default()
-    }
-    .build(scene(&fx.source_glb), scene(&fx.target_glb))
-    .unwrap();
+    let (cfg, poses) = fixture_session(dir.path(), CLIP_FRAMES);
     let backend = Backend::OnnxRuntime {
         dylib: Some(dylib.into()),
         threads: 1,

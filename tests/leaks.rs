@@ -6,48 +6,12 @@
 
 mod common;
 
+use common::counting::{Counting, LIVE, thread_allocations};
 use common::models_dir;
-use common::rig::fixture;
+use common::rig::fixture_session;
 use interfacerays::infer::{Backend, Models};
-use interfacerays::motion::bvh::{self, BvhImport};
-use interfacerays::motion::clip::MotionClip;
-use interfacerays::retarget::{Session, SessionOptions};
-use interfacerays::scene::import::{Format, ImportOptions, load_bytes};
-use std::alloc::{GlobalAlloc, Layout, System};
-use std::cell::Cell;
-use std::sync::Arc;
-use std::sync::atomic::{AtomicIsize, Ordering};
-
-struct Counting;
-
-static LIVE: AtomicIsize = AtomicIsize::new(0);
-
-thread_local! {
-    /// Allocations (and reallocations) made by this thread; per thread, as the tests run in
-    /// parallel.
-    static ALLOCATIONS: Cell<usize> = const { Cell::new(0) };
-}
-
-fn count_allocation() {
-    ALLOCATIONS.with(|c| c.set(c.get() + 1));
-}
-
-unsafe impl GlobalAlloc for Counting {
-    unsafe fn alloc(&self, l: Layout) -> *mut u8 {
-        LIVE.fetch_add(l.size() as isize, Ordering::Relaxed);
-        count_allocation();
-        unsafe { System.alloc(l) }
-    }
-    unsafe fn dealloc(&self, p: *mut u8, l: Layout) {
-        LIVE.fetch_sub(l.size() as isize, Ordering::Relaxed);
-        unsafe { System.dealloc(p, l) }
-    }
-    unsafe fn realloc(&self, p: *mut u8, l: Layout, new: usize) -> *mut u8 {
-        LIVE.fetch_add(new as isize - l.size() as isize, Ordering::Relaxed);
-        count_allocation();
-        unsafe { System.realloc(p, l, new) }
-    }
-}
+use interfacerays::retarget::Session;
+use std::sync::atomic::Ordering;
 
 #[global_allocator]
 static COUNTING: Counting = Counting;
@@ -66,20 +30,7 @@ const MAX_GROWTH: isize = 8 * 1024;
 #[test]
 fn a_session_holds_no_more_heap_after_a_thousand_frames() {
     let dir = tempfile::tempdir().unwrap();
-    let fx = fixture(dir.path(), CLIP_FRAMES);
-    let file = bvh::parse("clip.bvh", &fx.bvh).unwrap();
-    let import = BvhImport::CENTIMETRES;
-    let clip = MotionClip::from_bvh(&file, &import);
-    let poses = clip.to_canonical_poses(&clip.joint_map(&Default::default()).unwrap());
-    let scene =
-        |b: &[u8]| Arc::new(load_bytes("x", b, Format::Glb, &ImportOptions::default()).unwrap());
-    let cfg = SessionOptions {
-        height: interfacerays::server::wire::bvh_height(&file, &import),
-        fps: Some(file.fps()),
-        ..Default::default()
-    }
-    .build(scene(&fx.source_glb), scene(&fx.target_glb))
-    .unwrap();
+    let (cfg, poses) = fixture_session(dir.path(), CLIP_FRAMES);
     let models = Models::load(&models_dir(), &Backend::Tract).unwrap();
     let mut s = Session::new(cfg, interfacerays::infer::Generator::info(&models)).unwrap();
     let mut step = |n: usize| {
@@ -115,9 +66,9 @@ fn decoding_a_stream_frame_allocates_nothing() {
     let mut decoder =
         FrameDecoder::new(None, CoordinateSystem::Gltf, Default::default(), "start").unwrap();
     decoder.decode(&joints, "frame").unwrap();
-    let before = ALLOCATIONS.with(Cell::get);
+    let before = thread_allocations();
     for _ in 0..100 {
         std::hint::black_box(decoder.decode(&joints, "frame").unwrap());
     }
-    assert_eq!(ALLOCATIONS.with(Cell::get) - before, 0);
+    assert_eq!(thread_allocations() - before, 0);
 }

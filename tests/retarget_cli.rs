@@ -3,6 +3,8 @@
 //! `skeleton` (the joint mapping retarget uses), `--joint SRC=CANONICAL`, and where an installed
 //! binary finds its models.
 
+mod common;
+
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
@@ -168,12 +170,7 @@ fn bad_input_exits_non_zero_and_writes_nothing() {
 /// IR_REQUIRE_ORT is unset.
 #[test]
 fn onnxruntime_backend_matches_tract() {
-    let Ok(dylib) = std::env::var("IR_ORT_DYLIB") else {
-        assert!(
-            std::env::var_os("IR_REQUIRE_ORT").is_none(),
-            "IR_REQUIRE_ORT is set but IR_ORT_DYLIB is not"
-        );
-        eprintln!("skipped: set IR_ORT_DYLIB to libonnxruntime.so.1.31.1 to compare backends");
+    let Some(dylib) = common::ort_dylib("compare backends") else {
         return;
     };
     let dir = tempfile::tempdir().unwrap();

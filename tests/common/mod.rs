@@ -2,6 +2,7 @@
 //! and a `serve` process on loopback ports.
 #![allow(dead_code)] // each test binary uses its own subset
 
+pub mod counting;
 pub mod rig;
 
 use interfacerays::server::proto::retargeter_client::RetargeterClient;
@@ -16,6 +17,21 @@ pub fn bin() -> PathBuf {
     std::env::var_os("IR_TEST_BIN")
         .map(PathBuf::from)
         .unwrap_or_else(|| PathBuf::from(env!("CARGO_BIN_EXE_interfacerays")))
+}
+
+/// The native ONNX Runtime library (IR_ORT_DYLIB, which `.ci/run` sets to the wheel's
+/// libonnxruntime.so.1.31.1). Without it a test says it was skipped, `what` saying what for; it
+/// fails instead when IR_REQUIRE_ORT is set.
+pub fn ort_dylib(what: &str) -> Option<String> {
+    let dylib = std::env::var("IR_ORT_DYLIB").ok();
+    if dylib.is_none() {
+        assert!(
+            std::env::var_os("IR_REQUIRE_ORT").is_none(),
+            "IR_REQUIRE_ORT is set but IR_ORT_DYLIB is not"
+        );
+        eprintln!("skipped: set IR_ORT_DYLIB to libonnxruntime.so.1.31.1 to {what}");
+    }
+    dylib
 }
 
 pub fn models_dir() -> PathBuf {

@@ -3,8 +3,12 @@
 use glam::{Quat, Vec3};
 use interfacerays::motion::bvh::{self, BvhImport};
 use interfacerays::motion::clip::MotionClip;
+use interfacerays::retarget::{SessionConfig, SessionOptions};
+use interfacerays::scene::import::{Format, ImportOptions, load_bytes};
 use interfacerays::server::proto;
+use interfacerays::skeleton::Pose;
 use std::path::Path;
+use std::sync::Arc;
 
 /// The first `n` frames of a BVH file (the text after `Frame Time:` is one line per frame).
 pub fn truncate_bvh(text: &str, n: usize) -> String {
@@ -179,4 +183,24 @@ pub fn fixture(dir: &Path, frames: usize) -> Fixture {
         source_glb: std::fs::read(p("source.glb")).unwrap(),
         target_glb: std::fs::read(p("target.glb")).unwrap(),
     }
+}
+
+/// The fixture as a session's input, built as the server builds one from a BVH upload: the
+/// config from the source chair onto the other one, and the clip's canonical poses.
+pub fn fixture_session(dir: &Path, frames: usize) -> (SessionConfig, Vec<Pose>) {
+    let fx = fixture(dir, frames);
+    let file = bvh::parse("clip.bvh", &fx.bvh).unwrap();
+    let import = BvhImport::CENTIMETRES;
+    let clip = MotionClip::from_bvh(&file, &import);
+    let poses = clip.to_canonical_poses(&clip.joint_map(&Default::default()).unwrap());
+    let scene =
+        |b: &[u8]| Arc::new(load_bytes("x", b, Format::Glb, &ImportOptions::default()).unwrap());
+    let cfg = SessionOptions {
+        height: interfacerays::server::wire::bvh_height(&file, &import),
+        fps: Some(file.fps()),
+        ..Default::default()
+    }
+    .build(scene(&fx.source_glb), scene(&fx.target_glb))
+    .unwrap();
+    (cfg, poses)
 }
