@@ -1,6 +1,6 @@
 //! Heap traffic per streamed frame on the server's compute path (`server::engine::Engine::step`:
 //! sensing, the cross-session batcher, both decoders, the solve). The session's condition and
-//! the generated answer travel through the batcher in buffers the stream owns, and the
+//! the generated answer travel through the batcher in a row the session owns, and the
 //! decoders' batch buffers are their own, so a frame allocates only in its dependencies: `ort`'s
 //! wrapper (a value per decoder input and output) and tokio (a blocking task per stage, a
 //! oneshot per row). A counting global allocator (this test binary only, one test, so nothing

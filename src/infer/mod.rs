@@ -55,7 +55,7 @@ impl Default for Generated {
 
 /// One frame through a batched generator: its condition in, what the generators made of it
 /// out. Rows travel boxed to the batch and back, so both buffers are reused frame after frame
-/// (`server::engine` keeps the free ones).
+/// (a streamed session owns one: `retarget::Session::take_row`).
 #[derive(Debug, Default)]
 pub struct Row {
     pub condition: Condition,

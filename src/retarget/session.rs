@@ -13,7 +13,7 @@ use super::rate::Clock;
 use super::seat::{plant_seated_feet, raise_trunk, settle_on_seat};
 use super::tuning::Tuning;
 use super::{LabelRules, RetargetError};
-use crate::infer::{Condition, Generated, Generator, ModelInfo};
+use crate::infer::{Condition, Generated, Generator, ModelInfo, Row};
 use crate::scene::{LABEL_COUNT, Label, Scene};
 use crate::sensing::contact::ContactLabels;
 use crate::sensing::cylinder::Cylinder;
@@ -150,6 +150,8 @@ pub struct Session {
     cylinder: Box<Cylinder>,
     condition: Condition,
     generated: Vec<Generated>,
+    /// The row a batched generator carries this session's frames in (`take_row`).
+    row: Option<Box<Row>>,
     scratch: Vec<(f32, Vec3)>,
     solver: Solver,
     // Per-frame results of `prepare`, read by `finish`.
@@ -385,6 +387,7 @@ impl Session {
             cylinder: Box::default(),
             condition,
             generated: Vec::with_capacity(1),
+            row: None,
             scratch: Vec::with_capacity(RAY_COUNT),
             solver: Solver::default(),
             pending: None,
@@ -421,6 +424,18 @@ impl Session {
     /// Client frames taken so far ([`Session::push`]): the index of the next one.
     pub fn frames_pushed(&self) -> u64 {
         self.clock.frames()
+    }
+
+    /// The row a batched generator carries this session's frames in (`server::engine`): taken
+    /// for a tick and given back, so its buffers are the session's, reused frame after frame
+    /// and freed with the session.
+    pub fn take_row(&mut self) -> Box<Row> {
+        self.row.take().unwrap_or_default()
+    }
+
+    /// Give back the row [`Session::take_row`] lent.
+    pub fn give_row(&mut self, row: Box<Row>) {
+        self.row = Some(row);
     }
 
     /// The condition of the prepared frame (after [`Session::prepare`]).

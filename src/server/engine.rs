@@ -137,17 +137,13 @@ impl FrameTimes {
     }
 }
 
-/// Rows kept for reuse beyond this many are freed: more are in flight only in a burst. A row
-/// at working size is about 33 kB (the rays' 20 kB condition, a 13 kB Ê^IIW), so at most 8.5 MB.
-const SPARE_ROWS: usize = 256;
-
-/// Batch rows not in flight, with their buffers at working size: a frame takes one and gives
-/// it back, so no frame allocates a condition or an answer.
+/// Batch rows not in flight, for the calls of a [`BatchedGenerator`] (a streamed session lends
+/// its own, [`Session::take_row`]).
 ///
 /// Boxed: rows move through the batcher's bounded channel, one pointer per slot.
 #[allow(clippy::vec_box)]
-#[derive(Clone, Default)]
-struct Spare(Arc<Mutex<Vec<Box<Row>>>>);
+#[derive(Default)]
+struct Spare(Mutex<Vec<Box<Row>>>);
 
 impl Spare {
     fn take(&self) -> Box<Row> {
@@ -159,9 +155,7 @@ impl Spare {
     }
 
     fn give(&self, row: Box<Row>) {
-        if let Ok(mut v) = self.0.lock()
-            && v.len() < SPARE_ROWS
-        {
+        if let Ok(mut v) = self.0.lock() {
             v.push(row);
         }
     }
@@ -195,7 +189,6 @@ fn run_rows(model: Arc<dyn Generator>) -> RunBatch<Box<Row>> {
 pub struct Engine {
     model: Arc<dyn Generator>,
     batcher: Batcher<Box<Row>>,
-    spare: Spare,
     compute: Arc<Semaphore>,
     /// Longest wait for a compute thread; beyond it the frame is refused, not answered late.
     max_queue_delay: Duration,
@@ -221,7 +214,6 @@ impl Engine {
         Engine {
             model,
             batcher,
-            spare: Spare::default(),
             compute: Arc::new(Semaphore::new(compute.threads.max(1))),
             max_queue_delay: compute.max_queue_delay,
             retry_after: compute.retry_after,
@@ -315,9 +307,9 @@ impl Engine {
         tick: usize,
     ) -> (Option<Box<Session>>, Result<FrameTimes, EngineError>) {
         let t0 = Instant::now();
-        let mut row = self.spare.take();
         let prepared = self
             .compute(move || {
+                let mut row = session.take_row();
                 let c = match session.tick(tick) {
                     Some(pose) => session.prepare(&pose).map(|c| row.condition.copy_from(c)),
                     None => Err(RetargetError::Order),
@@ -327,8 +319,8 @@ impl Engine {
             .await;
         let (mut session, row) = match prepared {
             Ok((s, r, Ok(()))) => (s, r),
-            Ok((s, row, Err(e))) => {
-                self.spare.give(row);
+            Ok((mut s, r, Err(e))) => {
+                s.give_row(r);
                 return (Some(s), Err(e.into()));
             }
             Err(e) => return (None, Err(e)),
@@ -342,12 +334,12 @@ impl Engine {
         let finished = self
             .compute(move || {
                 let out = session.finish(&row.generated).map(drop);
-                (session, row, out)
+                session.give_row(row);
+                (session, out)
             })
             .await;
         match finished {
-            Ok((s, row, Ok(()))) => {
-                self.spare.give(row);
+            Ok((s, Ok(()))) => {
                 let t3 = Instant::now();
                 let times = FrameTimes {
                     sensing: t1 - t0,
@@ -357,10 +349,7 @@ impl Engine {
                 };
                 (Some(s), Ok(times))
             }
-            Ok((s, row, Err(e))) => {
-                self.spare.give(row);
-                (Some(s), Err(e.into()))
-            }
+            Ok((s, Err(e))) => (Some(s), Err(e.into())),
             Err(e) => (None, Err(e)),
         }
     }
@@ -371,7 +360,7 @@ impl Engine {
         BatchedGenerator {
             model: self.model.clone(),
             batcher: self.batcher.clone(),
-            spare: self.spare.clone(),
+            spare: Spare::default(),
         }
     }
 }
