@@ -79,6 +79,10 @@ ENV IR_MODELS=/opt/interfacerays/models \
     IR_HTTP_ADDR=0.0.0.0:8080 \
     IR_GRPC_ADDR=0.0.0.0:50051 \
     IR_LOG=json
+# Two glibc malloc arenas: with one per thread, the server's RSS kept rising 9 % over a 22-minute
+# soak with a flat heap; with two it grew 1.9 %, 9 MB lower, no slower (BENCHMARKS.md, History
+# 2026-12-18). `docker run -e MALLOC_ARENA_MAX=...` overrides it.
+ENV MALLOC_ARENA_MAX=2
 
 USER 10001:10001
 WORKDIR /opt/interfacerays
