@@ -1,10 +1,10 @@
 //! Whole-body LM (paper settings: ≤ 15 iterations, tolerance 0.3, step 0.7) on one core, and
-//! its dense Cholesky alone.
+//! its Cholesky alone: dense, and over the profile of the LM's system.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use glam::{Quat, Vec3};
 use interfacerays::skeleton::{Joint, Skeleton};
-use interfacerays::solve::linalg::cholesky_solve;
+use interfacerays::solve::linalg::{cholesky_solve, profile_cholesky_solve};
 use interfacerays::solve::{LmSettings, Solver, Targets, Weights};
 use std::hint::black_box;
 
@@ -75,6 +75,22 @@ fn cholesky(c: &mut Criterion) {
             f.copy_from_slice(&a);
             x.copy_from_slice(&b);
             black_box(cholesky_solve(black_box(&mut f), &mut x, n))
+        })
+    });
+    // The same matrix with the entries outside the LM system's profile zeroed (and a diagonal
+    // that keeps it positive definite): what the solver factorises.
+    let start = Solver::profile();
+    assert_eq!(start.len(), n);
+    let mut p = a.clone();
+    for (i, &s) in start.iter().enumerate() {
+        p[i * n..i * n + s].fill(0.0);
+        p[i * n + i] += n as f64;
+    }
+    c.bench_function("lm/profile_cholesky_69", |bench| {
+        bench.iter(|| {
+            f.copy_from_slice(&p);
+            x.copy_from_slice(&b);
+            black_box(profile_cholesky_solve(black_box(&mut f), &mut x, start))
         })
     });
 }

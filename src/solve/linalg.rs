@@ -1,5 +1,6 @@
-//! Dense symmetric positive-definite solve (Cholesky) for the LM normal equations: 78 unknowns,
-//! row-major (lower triangle), buffers owned by the caller.
+//! Symmetric positive-definite solves (Cholesky) for the LM normal equations, row-major (lower
+//! triangle), buffers owned by the caller: dense, and over a profile (each row's non-zeros
+//! from a first column on), where the LM's system is sparse (`solve::lm`).
 
 /// Dot product with four independent accumulators, so the compiler can vectorise it (a
 /// single running sum is a dependency chain it may not reorder).
@@ -107,6 +108,92 @@ pub fn cholesky_solve(a: &mut [f64], b: &mut [f64], n: usize) -> bool {
     true
 }
 
+/// [`cholesky_solve`] over a profile: row `i` of `a` may be non-zero only in columns
+/// `start[i]..=i` (`start[i] ≤ i`), and only those are read or written. Cholesky's fill stays
+/// inside the profile (George & Liu, *Computer Solution of Large Sparse Positive Definite
+/// Systems*, 1981, ch. 4), so no other entry of the factor is needed.
+///
+/// Column by column, as [`cholesky_solve`]: the entries of column `j` are independent of each
+/// other, so the rows whose profile reaches it are computed four at a time, one division per
+/// column.
+pub fn profile_cholesky_solve(a: &mut [f64], b: &mut [f64], start: &[usize]) -> bool {
+    let n = start.len();
+    assert_eq!(a.len(), n * n);
+    assert_eq!(b.len(), n);
+    if let Some(i) = (0..n).find(|&i| start[i] > i) {
+        panic!("profile row {i} starts at column {}", start[i]);
+    }
+    for j in 0..n {
+        let sj = start[j];
+        let rj = &a[j * n + sj..j * n + j];
+        let d = a[j * n + j] - dot(rj, rj);
+        if d <= 0.0 || !d.is_finite() {
+            return false;
+        }
+        let d = d.sqrt();
+        a[j * n + j] = d;
+        let inv = 1.0 / d;
+        // The rows below whose profile reaches column j; those starting at or before row j's
+        // start share its range of columns, four at a time.
+        let (mut quad, mut k) = ([0usize; 4], 0);
+        for (r, &sr) in start.iter().enumerate().skip(j + 1) {
+            if sr > j {
+                continue;
+            }
+            if sr > sj {
+                column_entry(a, n, r, j, sr, inv);
+                continue;
+            }
+            quad[k] = r;
+            k += 1;
+            if k == 4 {
+                column_entries4(a, n, quad, j, sj, inv);
+                k = 0;
+            }
+        }
+        for &r in &quad[..k] {
+            column_entry(a, n, r, j, sj, inv);
+        }
+    }
+    // L y = b, then Lᵀ x = y (both over rows of L, inside the profile).
+    for i in 0..n {
+        let (si, row) = (start[i], &a[i * n..i * n + i + 1]);
+        b[i] = (b[i] - dot(&row[si..i], &b[si..i])) / row[i];
+    }
+    for i in (0..n).rev() {
+        let (si, row) = (start[i], &a[i * n..i * n + i + 1]);
+        let x = b[i] / row[i];
+        b[i] = x;
+        for (bk, &l) in b[si..i].iter_mut().zip(&row[si..i]) {
+            *bk -= l * x;
+        }
+    }
+    true
+}
+
+/// L[r][j] from rows `r` and `j` of L over columns `lo..j`.
+#[inline]
+fn column_entry(a: &mut [f64], n: usize, r: usize, j: usize, lo: usize, inv: f64) {
+    let s = dot(&a[r * n + lo..r * n + j], &a[j * n + lo..j * n + j]);
+    a[r * n + j] = (a[r * n + j] - s) * inv;
+}
+
+/// [`column_entry`] for four rows, sharing the loads of row `j`.
+#[inline]
+fn column_entries4(a: &mut [f64], n: usize, rows: [usize; 4], j: usize, lo: usize, inv: f64) {
+    let row = |r: usize| &a[r * n + lo..r * n + j];
+    let s = dot4(
+        row(rows[0]),
+        row(rows[1]),
+        row(rows[2]),
+        row(rows[3]),
+        row(j),
+    );
+    for (r, s) in rows.into_iter().zip(s) {
+        a[r * n + j] = (a[r * n + j] - s) * inv;
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -123,17 +210,67 @@ mod tests {
         assert!(!cholesky_solve(&mut a, &mut b, 2));
     }
 
-    #[test]
-    fn solves_normal_equations_of_every_size_up_to_the_lm_system() {
-        // JᵀJ + damping from a pseudo-random J: the rows come four at a time and the dot
-        // products four lanes at a time, so cover every remainder.
-        let mut seed = 0x2545_f491_4f6c_dd1du64;
-        let mut rnd = move || {
+    fn rng(mut seed: u64) -> impl FnMut() -> f64 {
+        move || {
             seed ^= seed << 13;
             seed ^= seed >> 7;
             seed ^= seed << 17;
             (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
-        };
+        }
+    }
+
+    #[test]
+    fn profile_solve_matches_the_dense_one_and_reads_only_the_profile() {
+        let mut rnd = rng(0x9e37_79b9_7f4a_7c15);
+        for n in [1, 2, 5, 17, 69] {
+            // A random profile, and A = L·Lᵀ for a random L inside it (its product stays
+            // inside the profile).
+            let start: Vec<usize> = (0..n)
+                .map(|i| (((i as f64) * (rnd() + 0.5)) as usize).min(i))
+                .collect();
+            let mut l = vec![0.0; n * n];
+            for i in 0..n {
+                for j in start[i]..i {
+                    l[i * n + j] = rnd();
+                }
+                l[i * n + i] = 1.0 + rnd().abs();
+            }
+            let mut a = vec![0.0; n * n];
+            for i in 0..n {
+                for j in 0..n {
+                    a[i * n + j] = (0..n).map(|k| l[i * n + k] * l[j * n + k]).sum();
+                }
+            }
+            let b: Vec<f64> = (0..n).map(|_| rnd()).collect();
+            let (mut dense, mut x) = (a.clone(), b.clone());
+            assert!(cholesky_solve(&mut dense, &mut x, n));
+            // Outside the profile (and above the diagonal) may not be read: poison it.
+            let mut p = a.clone();
+            for i in 0..n {
+                for j in (0..start[i]).chain(i + 1..n) {
+                    p[i * n + j] = f64::NAN;
+                }
+            }
+            let mut y = b.clone();
+            assert!(profile_cholesky_solve(&mut p, &mut y, &start), "n = {n}");
+            for i in 0..n {
+                assert!(
+                    (x[i] - y[i]).abs() < 1e-9,
+                    "n = {n} x[{i}]: {} vs {}",
+                    x[i],
+                    y[i]
+                );
+            }
+        }
+        let (mut a, mut b) = (vec![1.0, 2.0, 2.0, 1.0], vec![1.0, 1.0]);
+        assert!(!profile_cholesky_solve(&mut a, &mut b, &[0, 0]));
+    }
+
+    #[test]
+    fn solves_normal_equations_of_every_size_up_to_the_lm_system() {
+        // JᵀJ + damping from a pseudo-random J: the rows come four at a time and the dot
+        // products four lanes at a time, so cover every remainder.
+        let mut rnd = rng(0x2545_f491_4f6c_dd1d);
         for n in (1..=12).chain([77, 78, 79]) {
             let rows = 2 * n + 3;
             let j: Vec<f64> = (0..rows * n).map(|_| rnd()).collect();

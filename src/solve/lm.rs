@@ -4,7 +4,7 @@
 //! parameter is `ω × (p − p_joint)` for a position and `ω × v` for a frame axis, with `ω` the
 //! joint's world-space rotation axis. No finite differences.
 
-use super::linalg::cholesky_solve;
+use super::linalg::profile_cholesky_solve;
 use crate::skeleton::{
     GlobalPose, JOINT_COUNT, Joint, JointFrame, KEY_JOINTS, Pose, Skeleton, key_slot,
 };
@@ -108,10 +108,11 @@ pub struct SolveReport {
 ///
 /// Only the parameters on some key joint's chain are coupled (hips translation and the
 /// rotations of every joint but the three end joints HeadEnd, LeftHandEnd, RightHandEnd, which
-/// move nothing that is measured): their JᵀJ is dense (`SYS × SYS`, system indices) and solved by
-/// Cholesky. The others only meet the regulariser, so their JᵀJ is diagonal (`jtj_free`).
+/// move nothing that is measured): their JᵀJ (`SYS × SYS`, system indices) is solved by Cholesky
+/// over its profile (`SYS_START`). The others only meet the regulariser, so their JᵀJ is
+/// diagonal (`jtj_free`).
 pub struct Solver {
-    /// JᵀJ of the coupled parameters, lower triangle, system indices.
+    /// JᵀJ of the coupled parameters, lower triangle inside the profile, system indices.
     jtj: Vec<f64>,
     /// JᵀJ of the uncoupled parameters (diagonal), parameter indices; zero for coupled ones.
     jtj_free: Vec<f64>,
@@ -251,7 +252,12 @@ const COUPLED_JOINTS: [bool; JOINT_COUNT] = {
 };
 
 /// Index of each parameter in the coupled system (`usize::MAX` for uncoupled ones), and the
-/// system's size. Order is kept, so the hips translation and every chain stay increasing.
+/// system's size. The parameters come in reverse: `Joint`'s order is depth first from the hips
+/// (the hips translation before them), so reversed every joint follows all of its descendants
+/// and the hips translation comes last. Two parameters meet in JᵀJ only on one chain, so row
+/// `i`'s non-zeros left of the diagonal are its joint's subtree, one run of columns
+/// ([`SYS_START`]), and Cholesky fills nothing outside it: about a sixth of the dense
+/// factorisation's work (8.8k multiply-adds against 54.7k).
 const SYS_INDEX_AND_SIZE: ([usize; PARAMS], usize) = {
     let mut out = [usize::MAX; PARAMS];
     let mut k = 0;
@@ -260,6 +266,13 @@ const SYS_INDEX_AND_SIZE: ([usize; PARAMS], usize) = {
         if p < 3 || COUPLED_JOINTS[(p - 3) / 3] {
             out[p] = k;
             k += 1;
+        }
+        p += 1;
+    }
+    let mut p = 0;
+    while p < PARAMS {
+        if out[p] != usize::MAX {
+            out[p] = k - 1 - out[p];
         }
         p += 1;
     }
@@ -272,6 +285,43 @@ const _: () = assert!(
     SYS == PARAMS - 9,
     "only the three end joints' rotations are uncoupled"
 );
+
+/// The first column each row of the coupled system's JᵀJ may be non-zero in (its profile,
+/// [`profile_cholesky_solve`]): the lowest system index any key joint's chain pairs it with.
+const SYS_START: [usize; SYS] = {
+    let mut start = [0usize; SYS];
+    let mut i = 0;
+    while i < SYS {
+        start[i] = i;
+        i += 1;
+    }
+    let mut k = 0;
+    while k < 15 {
+        let (cols, n) = KEY_COLUMNS[k];
+        let mut p = 0;
+        while p < n {
+            let mut q = 0;
+            while q < n {
+                let (a, b) = (SYS_INDEX[cols[p]], SYS_INDEX[cols[q]]);
+                if a > b && b < start[a] {
+                    start[a] = b;
+                }
+                q += 1;
+            }
+            p += 1;
+        }
+        k += 1;
+    }
+    start
+};
+
+impl Solver {
+    /// The profile of the coupled system's JᵀJ (`SYS_START`): each row's first column that may
+    /// be non-zero (for benches of the factorisation alone).
+    pub fn profile() -> &'static [usize] {
+        &SYS_START
+    }
+}
 
 /// One key joint's (or hand target's) weighted Jacobian block, column-major over its compact
 /// columns, and its weighted residuals; unused rows stay zero.
@@ -360,7 +410,8 @@ impl Block {
             jtr[gp] += dot9(cp, &self.res);
             let sp = SYS_INDEX[gp];
             for (q, &gq) in cols.iter().enumerate().skip(p) {
-                jtj[SYS_INDEX[gq] * SYS + sp] += dot9(cp, &self.jac[q]);
+                let sq = SYS_INDEX[gq];
+                jtj[sp.max(sq) * SYS + sp.min(sq)] += dot9(cp, &self.jac[q]);
             }
         }
     }
@@ -409,17 +460,18 @@ impl Solver {
             iterations += 1;
             let mut accepted = false;
             for _ in 0..8 {
-                // Only the lower triangle is read by the factorisation.
-                self.system.copy_from_slice(&self.jtj);
-                for i in 0..SYS {
-                    self.system[i * SYS + i] += lambda * self.jtj[i * SYS + i] + 1e-9;
+                // Only the profile of the lower triangle is read by the factorisation.
+                for (i, &s0) in SYS_START.iter().enumerate() {
+                    let row = i * SYS;
+                    self.system[row + s0..=row + i].copy_from_slice(&self.jtj[row + s0..=row + i]);
+                    self.system[row + i] += lambda * self.jtj[row + i] + 1e-9;
                 }
                 for (i, &k) in SYS_INDEX.iter().enumerate() {
                     if k != usize::MAX {
                         self.rhs[k] = -self.jtr[i];
                     }
                 }
-                if !cholesky_solve(&mut self.system, &mut self.rhs, SYS) {
+                if !profile_cholesky_solve(&mut self.system, &mut self.rhs, &SYS_START) {
                     lambda *= 10.0;
                     continue;
                 }
@@ -484,7 +536,9 @@ impl Solver {
     /// joint's rows only touch the hips translation and its chain's rotations, so JᵀJ is built
     /// from those dense blocks.
     fn linearize(&mut self, pose: &Pose, t: &Targets, w: &Weights) {
-        self.jtj.iter_mut().for_each(|x| *x = 0.0);
+        for (i, &s0) in SYS_START.iter().enumerate() {
+            self.jtj[i * SYS + s0..=i * SYS + i].fill(0.0);
+        }
         self.jtj_free.iter_mut().for_each(|x| *x = 0.0);
         self.jtr.iter_mut().for_each(|x| *x = 0.0);
         let g = &self.global;
@@ -766,5 +820,82 @@ mod tests {
         // A stronger pull to the previous pose moves the hand less.
         let (weak, strong) = (run(0.01), run(100.0));
         assert!(strong < 0.5 * weak, "weak {weak} strong {strong}");
+    }
+
+    #[test]
+    fn normal_equations_match_finite_differences_and_stay_in_the_profile() {
+        // JᵀJ and Jᵀr from the analytic blocks against those of a central-difference Jacobian
+        // of the residuals, entry by entry: entries outside the profile must be zero, since
+        // the factorisation never reads them.
+        let skel = Skeleton::default();
+        let pose = target_pose(&skel);
+        let mut other = pose;
+        other.hips += Vec3::new(0.02, -0.03, 0.01);
+        other.rotations[Joint::LeftArm.index()] = Quat::from_rotation_z(0.3);
+        other.rotations[Joint::RightLeg.index()] = Quat::from_rotation_x(1.0);
+        let key = key_of(&skel, &other);
+        let g = skel.forward(&other);
+        let shares = [0.7; JOINT_COUNT];
+        let t = Targets {
+            key: &key,
+            hands: [
+                Some(g.position(Joint::LeftHand)),
+                Some(g.position(Joint::RightHand)),
+            ],
+            // At the pose itself the pose terms' Jacobian is exactly the identity the solver uses.
+            previous: Some(&pose),
+            prior: Some((&pose, &shares)),
+        };
+        let w = Weights {
+            prior: 0.5,
+            ..Default::default()
+        };
+        let mut solver = Solver::default();
+        solver.cost(&skel, &pose, &t, &w);
+        solver.linearize(&pose, &t, &w);
+        let res = |q: &Pose| {
+            let mut r = Vec::new();
+            residuals(&skel.forward(q), q, &t, &w, |v| r.push(v as f64));
+            r
+        };
+        let r0 = res(&pose);
+        let h = 1e-3;
+        let jac: Vec<Vec<f64>> = (0..PARAMS)
+            .map(|p| {
+                let mut d = [0.0; PARAMS];
+                d[p] = 1.0;
+                let (mut a, mut b) = (pose, pose);
+                apply(&mut a, &d, h);
+                apply(&mut b, &d, -h);
+                res(&a)
+                    .iter()
+                    .zip(res(&b))
+                    .map(|(x, y)| (x - y) / (2.0 * h))
+                    .collect()
+            })
+            .collect();
+        let dot = |x: &[f64], y: &[f64]| x.iter().zip(y).map(|(a, b)| a * b).sum::<f64>();
+        for p in 0..PARAMS {
+            let jtr = dot(&jac[p], &r0);
+            let tol = |x: f64| 5e-3 * (1.0 + x.abs());
+            assert!(
+                (solver.jtr[p] - jtr).abs() < tol(jtr),
+                "Jᵀr[{p}] {} vs {jtr}",
+                solver.jtr[p]
+            );
+            for q in 0..PARAMS {
+                let want = dot(&jac[p], &jac[q]);
+                let got = match (SYS_INDEX[p], SYS_INDEX[q]) {
+                    (usize::MAX, _) | (_, usize::MAX) if p == q => solver.jtj_free[p],
+                    (usize::MAX, _) | (_, usize::MAX) => 0.0,
+                    (a, b) if a.min(b) < SYS_START[a.max(b)] => 0.0,
+                    (a, b) => solver.jtj[a.max(b) * SYS + a.min(b)],
+                };
+                assert!(
+                    (got - want).abs() < tol(want),
+                    "JᵀJ[{p}][{q}] {got} vs {want}"
+                );
+            }
+        }
     }
 }
