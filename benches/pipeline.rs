@@ -50,7 +50,7 @@ fn pipeline(c: &mut Criterion) {
     for p in poses.iter().take(32) {
         conds.push(sess.prepare(p).unwrap().clone());
         let mut out = Vec::new();
-        m.generate(&[sess.condition()], &mut out).unwrap();
+        m.generate(&[conds.last().unwrap()], &mut out).unwrap();
         sess.finish(&out[0]).unwrap();
     }
     let mut g = c.benchmark_group(format!("decoders/{backend}"));

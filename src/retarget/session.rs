@@ -148,10 +148,11 @@ pub struct Session {
     target_rays: Box<InterFaceRays>,
     voxel: Box<Voxel>,
     cylinder: Box<Cylinder>,
-    condition: Condition,
-    generated: Vec<Generated>,
-    /// The row a batched generator carries this session's frames in (`take_row`).
+    /// The frame's row: the condition `prepare` fills and the generator's answer; `None` while
+    /// a batched generator holds it (`take_row`).
     row: Option<Box<Row>>,
+    /// The generator's output buffer for `step` (its answer is swapped into the row).
+    generated: Vec<Generated>,
     scratch: Vec<(f32, Vec3)>,
     solver: Solver,
     // Per-frame results of `prepare`, read by `finish`.
@@ -368,6 +369,10 @@ impl Session {
             ray_label_onehot: vec![0.0; RAY_COUNT * LABEL_COUNT],
             ..Condition::default()
         };
+        let row = Box::new(Row {
+            condition,
+            generated: Generated::default(),
+        });
         let skeleton = Skeleton::new(cfg.height);
         let arm = chain_length(&skeleton, &[Joint::LeftForeArm, Joint::LeftHand]);
         let leg = chain_length(&skeleton, &[Joint::LeftLeg, Joint::LeftFoot]);
@@ -385,9 +390,8 @@ impl Session {
             target_rays: Box::default(),
             voxel: Box::default(),
             cylinder: Box::default(),
-            condition,
+            row: Some(row),
             generated: Vec::with_capacity(1),
-            row: None,
             scratch: Vec::with_capacity(RAY_COUNT),
             solver: Solver::default(),
             pending: None,
@@ -426,21 +430,16 @@ impl Session {
         self.clock.frames()
     }
 
-    /// The row a batched generator carries this session's frames in (`server::engine`): taken
-    /// for a tick and given back, so its buffers are the session's, reused frame after frame
-    /// and freed with the session.
+    /// The row of the prepared frame (after [`Session::prepare`]: its condition), for a batched
+    /// generator (`server::engine`) to answer and give back: its buffers are the session's,
+    /// reused frame after frame and freed with the session.
     pub fn take_row(&mut self) -> Box<Row> {
         self.row.take().unwrap_or_default()
     }
 
-    /// Give back the row [`Session::take_row`] lent.
+    /// Give back the row [`Session::take_row`] lent, answered.
     pub fn give_row(&mut self, row: Box<Row>) {
         self.row = Some(row);
-    }
-
-    /// The condition of the prepared frame (after [`Session::prepare`]).
-    pub fn condition(&self) -> &Condition {
-        &self.condition
     }
 
     /// The history to resume this session from, between frames.
@@ -497,9 +496,12 @@ impl Session {
     /// What the network saw and said on the last model tick, for display (paper Fig. 5): the
     /// target scene's InterFaceRays (in that tick's [`StepOutput::root`] frame) and the IIW
     /// generator's Ê^IIW for them (540 × 6, ray-major, columns in `Effector` order; empty for
-    /// a variant without an IIW generator, or when the ticks ran outside [`Session::step`]).
+    /// a variant without an IIW generator, and while the row is lent, [`Session::take_row`]).
     pub fn target_iiw(&self) -> (&InterFaceRays, &[f32]) {
-        let iiw = self.generated.first().map_or(&[][..], |g| g.iiw.as_slice());
+        let iiw = self
+            .row
+            .as_ref()
+            .map_or(&[][..], |r| r.generated.iiw.as_slice());
         (&self.target_rays, iiw)
     }
 
@@ -585,7 +587,7 @@ impl Session {
         let base_target = surface_target(Effector::Base, Joint::Hips, &remapped);
 
         // Condition: geometry of the TARGET scene at the source root, state, history.
-        let c = &mut self.condition;
+        let c = &mut self.row.get_or_insert_with(Box::default).condition;
         if self.needs_rays {
             c.set_rays(&self.target_rays);
         }
@@ -617,7 +619,7 @@ impl Session {
             kept: Fidelity::kept(&source_contacts, &remapped),
             sensing: t0.elapsed(),
         });
-        Ok(&self.condition)
+        Ok(c)
     }
 
     /// Stage 2: hand weights, whole-body LM, history update.
@@ -887,18 +889,24 @@ impl Session {
     fn step_tick(&mut self, frame: &Pose, g: &dyn Generator) -> Result<StepOutput, RetargetError> {
         self.prepare(frame)?;
         let t = Instant::now();
-        // The output buffer is reused frame to frame (taken out so `finish` can borrow self).
+        // The row and the output buffer are reused frame to frame (taken out so `finish` can
+        // borrow self); the answer goes into the row, as a batched generator's does.
+        let mut row = self.take_row();
         let mut out = std::mem::take(&mut self.generated);
-        let run = g.generate(&[&self.condition], &mut out);
+        let run = g.generate(&[&row.condition], &mut out);
         let inference = t.elapsed();
         let res = run
             .map_err(RetargetError::from)
-            .and_then(|()| match out.first() {
-                Some(first) => self.finish(first),
+            .and_then(|()| match out.first_mut() {
+                Some(first) => {
+                    std::mem::swap(&mut row.generated, first);
+                    self.finish(&row.generated)
+                }
                 None => Err(RetargetError::Model(
                     "the generator returned no row for the frame".into(),
                 )),
             });
+        self.give_row(row);
         self.generated = out;
         let mut res = res?;
         res.timings.inference = inference;

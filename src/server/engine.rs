@@ -309,24 +309,21 @@ impl Engine {
         let t0 = Instant::now();
         let prepared = self
             .compute(move || {
-                let mut row = session.take_row();
                 let c = match session.tick(tick) {
-                    Some(pose) => session.prepare(&pose).map(|c| row.condition.copy_from(c)),
+                    Some(pose) => session.prepare(&pose).map(drop),
                     None => Err(RetargetError::Order),
                 };
-                (session, row, c)
+                (session, c)
             })
             .await;
-        let (mut session, row) = match prepared {
-            Ok((s, r, Ok(()))) => (s, r),
-            Ok((mut s, r, Err(e))) => {
-                s.give_row(r);
-                return (Some(s), Err(e.into()));
-            }
+        let mut session = match prepared {
+            Ok((s, Ok(()))) => s,
+            Ok((s, Err(e))) => return (Some(s), Err(e.into())),
             Err(e) => return (None, Err(e)),
         };
         let t1 = Instant::now();
-        let row = match self.batcher.run(row).await {
+        // The prepared condition travels in the session's own row, and comes back answered.
+        let row = match self.batcher.run(session.take_row()).await {
             Ok(r) => r,
             Err(e) => return (Some(session), Err(batch_error(e, self.retry_after))),
         };
@@ -468,6 +465,43 @@ mod tests {
             assert!(before.contains(&p), "a new Ê^IIW buffer after two batches");
         }
         assert_eq!(batch[1].generated.key_pose, direct[1].key_pose);
+    }
+
+    /// A session stepped through the engine (its row lent to the batcher) answers as one stepped
+    /// on its own, and shows the same Ê^IIW afterwards (the rays view reads it).
+    #[test]
+    fn a_streamed_session_answers_and_keeps_its_iiw_as_a_stepped_one() {
+        let s = sample_clip(LayoutKind::ChairDesk, Split::Train, 3).unwrap();
+        let scene = Arc::new(s.scene);
+        let cfg = SessionConfig::new(scene.clone(), scene);
+        let info = shipped_models().info();
+        let mut alone = Session::new(cfg.clone(), info).unwrap();
+        let mut streamed = Some(Box::new(Session::new(cfg, info).unwrap()));
+        let engine = Engine::new(
+            Arc::new(Shipped { short: false }),
+            BatchConfig::default(),
+            ComputeConfig {
+                threads: 1,
+                max_queue_delay: Duration::from_secs(10),
+                retry_after: Duration::from_secs(1),
+            },
+            Arc::new(Metrics::new()),
+        );
+        let rt = tokio::runtime::Builder::new_current_thread()
+            .enable_all()
+            .build()
+            .unwrap();
+        for pose in &s.clip.poses[..4] {
+            let want = alone.step(pose, shipped_models()).unwrap();
+            let (back, got) = rt.block_on(engine.step(streamed.take().unwrap(), *pose));
+            let (got, _) = got.unwrap();
+            let back = back.unwrap();
+            assert_eq!(got.pose, want.pose);
+            let (iiw, want_iiw) = (back.target_iiw().1, alone.target_iiw().1);
+            assert_eq!(iiw.len(), 540 * 6);
+            assert_eq!(iiw, want_iiw);
+            streamed = Some(back);
+        }
     }
 
     #[test]
