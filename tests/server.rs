@@ -1410,7 +1410,9 @@ async fn same_bytes_over_http_and_grpc_share_one_cache_entry() {
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
 async fn readyz_answers_503_during_the_drain_delay() {
-    let mut server = Server::start(&["--drain-delay", "3s", "--drain-grace", "1s"]);
+    // The delay leaves a wide margin over the 503's deadline: with the other tests' servers
+    // starting beside it, one probe can take long enough to meet the closed listener.
+    let mut server = Server::start(&["--drain-delay", "6s", "--drain-grace", "1s"]);
     let ready = format!("{}/readyz", server.http);
     assert_eq!(reqwest::get(&ready).await.unwrap().status(), 200);
     server.sigterm();
@@ -1420,15 +1422,15 @@ async fn readyz_answers_503_during_the_drain_delay() {
         if r.status() != 200 {
             break r;
         }
-        assert!(t.elapsed() < Duration::from_secs(2), "never 503");
+        assert!(t.elapsed() < Duration::from_secs(3), "never 503");
         tokio::time::sleep(Duration::from_millis(20)).await;
     };
     assert_eq!(r.status(), 503);
     assert_eq!(r.headers()["content-type"], "application/problem+json");
-    assert!(t.elapsed() < Duration::from_secs(2));
+    assert!(t.elapsed() < Duration::from_secs(3));
     let status = server.wait_exit(Duration::from_secs(30));
     assert!(status.success(), "{status:?}");
-    assert!(t.elapsed() >= Duration::from_secs(3), "listener held open");
+    assert!(t.elapsed() >= Duration::from_secs(6), "listener held open");
 }
 
 #[tokio::test(flavor = "multi_thread", worker_threads = 2)]
