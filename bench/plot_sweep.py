@@ -108,10 +108,14 @@ def axes(p, x0, x1, streams, ys, ymap, ylabel, title):
         y = ymap(v)
         p.line(x0, y, x1, y)
         p.text(x0 - 6, y + 4, fmt(v), anchor="end", size=10, color="#555")
+    last = -math.inf
     for n in streams:
         x = xmap(n)
         p.line(x, y_top, x, y_bot, color="#eee")
-        p.text(x, y_bot + 15, str(n), size=10, color="#555")
+        # On the log axis, high stream counts crowd together: label those that fit.
+        if x - last >= 22:
+            p.text(x, y_bot + 15, str(n), size=10, color="#555")
+            last = x
     p.line(x0, y_bot, x1, y_bot, color="#666")
     p.line(x0, y_top, x0, y_bot, color="#666")
     p.text((x0 + x1) / 2, y_bot + 32, "streams (each at the target FPS)", size=11)

@@ -2,8 +2,7 @@
 //! sensing, the cross-session batcher, both decoders, the solve). The session's condition and
 //! the generated answer travel through the batcher in a row the session owns, and the
 //! decoders' batch buffers are their own, so a frame allocates only in its dependencies: `ort`'s
-//! wrapper (a value per decoder input and output) and tokio (a blocking task per stage, a
-//! oneshot per row). A counting global allocator (this test binary only, one test, so nothing
+//! wrapper (a value per decoder input and output) and tokio (a oneshot per row). A counting global allocator (this test binary only, one test, so nothing
 //! else allocates meanwhile) counts every thread's allocations.
 //!
 //! It runs on ONNX Runtime, whose own allocations are C++ and not counted here: tract's
@@ -31,11 +30,12 @@ const CLIP_FRAMES: usize = 60;
 /// Frames before counting: every reused buffer reaches its working size.
 const WARM_UP: usize = 60;
 const MEASURED: usize = 300;
-/// Bounds per frame. Measured: 28 allocations, 4,992 bytes, all in `ort`'s wrapper (a value
-/// per decoder input and output, two runs) and tokio (two blocking tasks, a oneshot). Before
-/// the rows were reused: 54 allocations, 54,428 bytes (a condition clone, an Ê^IIW, the
-/// decoders' output buffers), and one such buffer alone is over 13 kB.
-const MAX_ALLOCATIONS: f64 = 32.0;
+/// Bounds per frame. Measured: 26 allocations, 4,480 bytes, all in `ort`'s wrapper (a value
+/// per decoder input and output, two runs) and tokio (a oneshot); 28 and 4,992 while sensing
+/// and the solve were blocking-pool tasks. Before the rows were reused: 54 allocations, 54,428
+/// bytes (a condition clone, an Ê^IIW, the decoders' output buffers), and one such buffer alone
+/// is over 13 kB.
+const MAX_ALLOCATIONS: f64 = 30.0;
 const MAX_BYTES: f64 = 8.0 * 1024.0;
 
 #[test]

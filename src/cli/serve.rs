@@ -148,10 +148,11 @@ pub struct Args {
     /// Rows that may queue for inference; beyond it frames are refused (RESOURCE_EXHAUSTED).
     #[arg(long, env = "IR_BATCH_QUEUE", default_value_t = 1024)]
     pub batch_queue: usize,
-    /// Threads for per-frame sensing and solving (default: the CPU count).
+    /// How many frame stages (sensing, solving) and whole clips may compute at once (default:
+    /// the CPU count).
     #[arg(long, env = "IR_COMPUTE_THREADS")]
     pub compute_threads: Option<usize>,
-    /// Longest a frame may wait for a compute thread; beyond it the frame is refused
+    /// Longest a frame may wait for a compute permit; beyond it the frame is refused
     /// (RESOURCE_EXHAUSTED, Retry-After) instead of answered late.
     #[arg(long, env = "IR_MAX_QUEUE_DELAY", default_value = "500ms", value_parser = parse_duration)]
     pub max_queue_delay: Duration,

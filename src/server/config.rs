@@ -49,9 +49,10 @@ pub struct ServerConfig {
     pub scene_cache_bytes: u64,
     pub scene_limits: SceneLimits,
     pub batch: BatchConfig,
-    /// Threads for sensing and solving (the per-frame CPU work outside inference).
+    /// Compute permits: how many frame stages (sensing, solving: the per-frame CPU work outside
+    /// inference) and whole clips run at once.
     pub compute_threads: usize,
-    /// Longest a frame waits for a compute thread before it is refused RESOURCE_EXHAUSTED.
+    /// Longest a frame waits for a compute permit before it is refused RESOURCE_EXHAUSTED.
     pub max_queue_delay: Duration,
     /// Longest a stream's next frame may have waited behind its earlier frames (counted from
     /// its arrival, or its place in real time when sent ahead) before the stream is ended

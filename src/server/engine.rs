@@ -1,6 +1,6 @@
 //! The compute side shared by every session: the loaded generators behind the cross-session
-//! batcher, and a bounded pool for the per-frame CPU work (sensing, solving). Nothing here
-//! runs on the async runtime's threads.
+//! batcher, and the permits that bound the CPU work beside it: a streamed frame's sensing and
+//! solve (about 0.1 ms each) run on the calling task's thread, whole clips on the blocking pool.
 //!
 //! Its failures are [`EngineError`]s, domain errors that say nothing of a transport: each
 //! transport maps them once (docs/ARCHITECTURE.md "Errors").
@@ -11,9 +11,10 @@ use crate::infer::{Condition, Generated, Generator, InferError, ModelInfo, Row};
 use crate::retarget::{RetargetError, Session, StepOutput};
 use crate::skeleton::Pose;
 use smallvec::SmallVec;
+use std::panic::AssertUnwindSafe;
 use std::sync::{Arc, Mutex};
 use std::time::{Duration, Instant};
-use tokio::sync::Semaphore;
+use tokio::sync::{OwnedSemaphorePermit, Semaphore};
 
 struct Observe(Arc<Metrics>);
 
@@ -185,6 +186,13 @@ fn run_rows(model: Arc<dyn Generator>) -> RunBatch<Box<Row>> {
     })
 }
 
+/// How a tick failed: with the session still whole, or lost to a panic in a stage.
+enum TickError {
+    Kept(EngineError),
+    Lost(EngineError),
+}
+use TickError::{Kept, Lost};
+
 /// Generators + batcher + compute pool.
 pub struct Engine {
     model: Arc<dyn Generator>,
@@ -235,16 +243,15 @@ impl Engine {
         }
     }
 
-    /// Run `f` on the blocking pool, at most `compute_threads` at a time. A frame that would
-    /// wait longer than `max_queue_delay` for a thread is refused (RESOURCE_EXHAUSTED with
-    /// Retry-After): under overload a real-time client gets a fast, clear answer instead of
+    /// Wait for a compute permit: at most `compute_threads` stages run at a time, and a frame
+    /// that would wait longer than `max_queue_delay` is refused (RESOURCE_EXHAUSTED with
+    /// Retry-After), so under overload a real-time client gets a fast, clear answer instead of
     /// ever later ones.
-    pub async fn compute<T: Send + 'static>(
-        &self,
-        f: impl FnOnce() -> T + Send + 'static,
-    ) -> Result<T, EngineError> {
-        let wait = tokio::time::timeout(self.max_queue_delay, self.compute.clone().acquire_owned());
-        let _permit = wait
+    async fn permit(&self) -> Result<OwnedSemaphorePermit, EngineError> {
+        if let Ok(p) = self.compute.clone().try_acquire_owned() {
+            return Ok(p);
+        }
+        tokio::time::timeout(self.max_queue_delay, self.compute.clone().acquire_owned())
             .await
             .map_err(|_| EngineError::Overloaded {
                 what: Overload::Compute {
@@ -252,17 +259,35 @@ impl Engine {
                 },
                 retry_after: self.retry_after,
             })?
-            .map_err(|_| EngineError::Unavailable("compute pool closed".into()))?;
+            .map_err(|_| EngineError::Unavailable("compute pool closed".into()))
+    }
+
+    /// Run `f` (a whole clip: seconds of work) on the blocking pool, under a compute permit.
+    pub async fn compute<T: Send + 'static>(
+        &self,
+        f: impl FnOnce() -> T + Send + 'static,
+    ) -> Result<T, EngineError> {
+        let _permit = self.permit().await?;
         tokio::task::spawn_blocking(f)
             .await
             .map_err(|e| EngineError::Internal(format!("compute task failed: {e}")))
     }
 
-    /// One streamed frame: sensing on the compute pool, the generators through the batcher
-    /// (awaited, no thread held), hand targets and the solve on the compute pool. The session
-    /// travels into each stage and back, boxed: moved by value it was several memcpys of the
-    /// whole session per tick (7 % of the server's CPU at 64 streams, BENCHMARKS.md); `None`
-    /// when a stage lost it (a panic).
+    /// Run `f` (one frame's stage: sensing or the solve, about 0.1 ms) under a compute permit
+    /// on the calling task's own thread. Handing a stage this short to the blocking pool and
+    /// back cost more thread wake-ups than the stage itself (BENCHMARKS.md, "Server CPU per
+    /// answered frame"). A panic is caught, as the blocking pool would: the caller drops the
+    /// session it was working on.
+    async fn stage<T>(&self, f: impl FnOnce() -> T) -> Result<T, EngineError> {
+        let _permit = self.permit().await?;
+        std::panic::catch_unwind(AssertUnwindSafe(f))
+            .map_err(|_| EngineError::Internal("compute stage panicked".into()))
+    }
+
+    /// One streamed frame: sensing, the generators through the batcher (awaited, no thread
+    /// held), hand targets and the solve. The session is boxed: moved by value it was several
+    /// memcpys of the whole session per tick (7 % of the server's CPU at 64 streams,
+    /// BENCHMARKS.md); `None` when a stage lost it (a panic).
     pub async fn step(
         &self,
         mut session: Box<Session>,
@@ -278,18 +303,14 @@ impl Engine {
         };
         let mut times = FrameTimes::default();
         for i in 0..ticks {
-            let (s, r) = self.tick(session, i).await;
-            match (s, r) {
-                (Some(s), Ok(t)) => {
-                    session = s;
+            match self.tick(&mut session, i).await {
+                Ok(t) => {
                     times.sensing += t.sensing;
                     times.inference += t.inference;
                     times.solve += t.solve;
                 }
-                (s, Err(e)) => return (s, Err(e)),
-                (None, Ok(_)) => {
-                    return (None, Err(EngineError::Internal("session lost".into())));
-                }
+                Err(Lost(e)) => return (None, Err(e)),
+                Err(Kept(e)) => return (Some(session), Err(e)),
             }
         }
         times.total = t0.elapsed();
@@ -301,54 +322,39 @@ impl Engine {
     }
 
     /// One model tick of the last pushed frame ([`Session::push`]).
-    async fn tick(
-        &self,
-        mut session: Box<Session>,
-        tick: usize,
-    ) -> (Option<Box<Session>>, Result<FrameTimes, EngineError>) {
+    async fn tick(&self, session: &mut Session, tick: usize) -> Result<FrameTimes, TickError> {
         let t0 = Instant::now();
-        let prepared = self
-            .compute(move || {
-                let c = match session.tick(tick) {
-                    Some(pose) => session.prepare(&pose).map(drop),
-                    None => Err(RetargetError::Order),
-                };
-                (session, c)
-            })
-            .await;
-        let mut session = match prepared {
-            Ok((s, Ok(()))) => s,
-            Ok((s, Err(e))) => return (Some(s), Err(e.into())),
-            Err(e) => return (None, Err(e)),
-        };
+        self.stage(|| match session.tick(tick) {
+            Some(pose) => session.prepare(&pose).map(drop),
+            None => Err(RetargetError::Order),
+        })
+        .await
+        .map_err(Lost)?
+        .map_err(|e| Kept(e.into()))?;
         let t1 = Instant::now();
         // The prepared condition travels in the session's own row, and comes back answered.
-        let row = match self.batcher.run(session.take_row()).await {
-            Ok(r) => r,
-            Err(e) => return (Some(session), Err(batch_error(e, self.retry_after))),
-        };
+        let row = self
+            .batcher
+            .run(session.take_row())
+            .await
+            .map_err(|e| Kept(batch_error(e, self.retry_after)))?;
         let t2 = Instant::now();
-        let finished = self
-            .compute(move || {
+        let out = self
+            .stage(|| {
                 let out = session.finish(&row.generated).map(drop);
                 session.give_row(row);
-                (session, out)
+                out
             })
-            .await;
-        match finished {
-            Ok((s, Ok(()))) => {
-                let t3 = Instant::now();
-                let times = FrameTimes {
-                    sensing: t1 - t0,
-                    inference: t2 - t1,
-                    solve: t3 - t2,
-                    total: t3 - t0,
-                };
-                (Some(s), Ok(times))
-            }
-            Ok((s, Err(e))) => (Some(s), Err(e.into())),
-            Err(e) => (None, Err(e)),
-        }
+            .await
+            .map_err(Lost)?;
+        out.map_err(|e| Kept(e.into()))?;
+        let t3 = Instant::now();
+        Ok(FrameTimes {
+            sensing: t1 - t0,
+            inference: t2 - t1,
+            solve: t3 - t2,
+            total: t3 - t0,
+        })
     }
 
     /// A [`Generator`] whose calls go through the batcher, for whole clips run on a blocking
@@ -477,20 +483,8 @@ mod tests {
         let info = shipped_models().info();
         let mut alone = Session::new(cfg.clone(), info).unwrap();
         let mut streamed = Some(Box::new(Session::new(cfg, info).unwrap()));
-        let engine = Engine::new(
-            Arc::new(Shipped { short: false }),
-            BatchConfig::default(),
-            ComputeConfig {
-                threads: 1,
-                max_queue_delay: Duration::from_secs(10),
-                retry_after: Duration::from_secs(1),
-            },
-            Arc::new(Metrics::new()),
-        );
-        let rt = tokio::runtime::Builder::new_current_thread()
-            .enable_all()
-            .build()
-            .unwrap();
+        let engine = engine(Duration::from_secs(10));
+        let rt = runtime();
         for pose in &s.clip.poses[..4] {
             let want = alone.step(pose, shipped_models()).unwrap();
             let (back, got) = rt.block_on(engine.step(streamed.take().unwrap(), *pose));
@@ -502,6 +496,64 @@ mod tests {
             assert_eq!(iiw, want_iiw);
             streamed = Some(back);
         }
+    }
+
+    /// An engine over the shipped models with one compute permit.
+    fn engine(max_queue_delay: Duration) -> Engine {
+        let compute = ComputeConfig {
+            threads: 1,
+            max_queue_delay,
+            retry_after: Duration::from_secs(1),
+        };
+        let model = Arc::new(Shipped { short: false });
+        Engine::new(
+            model,
+            BatchConfig::default(),
+            compute,
+            Arc::new(Metrics::new()),
+        )
+    }
+
+    fn runtime() -> tokio::runtime::Runtime {
+        tokio::runtime::Builder::new_current_thread()
+            .enable_all()
+            .build()
+            .unwrap()
+    }
+
+    /// A stage runs on the caller's thread, so its panic must not unwind through the stream's
+    /// task: it is an internal error, and the permit comes back.
+    #[test]
+    fn a_stage_that_panics_is_an_internal_error_and_gives_its_permit_back() {
+        let engine = engine(Duration::from_millis(20));
+        let rt = runtime();
+        let r = rt.block_on(engine.stage(|| -> u32 { panic!("a bug in a stage (expected)") }));
+        assert!(
+            matches!(&r, Err(EngineError::Internal(m)) if m.contains("panicked")),
+            "{r:?}"
+        );
+        assert_eq!(rt.block_on(engine.stage(|| 7)).unwrap(), 7);
+    }
+
+    /// With every permit taken, a stage waits at most `max_queue_delay`, then is refused.
+    #[test]
+    fn a_stage_finding_no_permit_within_the_queue_delay_is_refused() {
+        let engine = engine(Duration::from_millis(20));
+        let rt = runtime();
+        let held = rt.block_on(engine.permit()).unwrap();
+        let r = rt.block_on(engine.stage(|| 7));
+        assert!(
+            matches!(
+                &r,
+                Err(EngineError::Overloaded {
+                    what: Overload::Compute { .. },
+                    ..
+                })
+            ),
+            "{r:?}"
+        );
+        drop(held);
+        assert_eq!(rt.block_on(engine.stage(|| 7)).unwrap(), 7);
     }
 
     #[test]
