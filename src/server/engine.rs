@@ -186,7 +186,8 @@ fn run_rows(model: Arc<dyn Generator>) -> RunBatch<Box<Row>> {
     })
 }
 
-/// How a tick failed: with the session still whole, or lost to a panic in a stage.
+/// How a tick failed: with the session still whole (`Kept`), or without it (`Lost`: a stage
+/// panicked, or found no compute permit; either way the stream ends with the error).
 enum TickError {
     Kept(EngineError),
     Lost(EngineError),
@@ -287,7 +288,7 @@ impl Engine {
     /// One streamed frame: sensing, the generators through the batcher (awaited, no thread
     /// held), hand targets and the solve. The session is boxed: moved by value it was several
     /// memcpys of the whole session per tick (7 % of the server's CPU at 64 streams,
-    /// BENCHMARKS.md); `None` when a stage lost it (a panic).
+    /// BENCHMARKS.md); `None` when a stage lost it (it panicked, or found no compute permit).
     pub async fn step(
         &self,
         mut session: Box<Session>,
