@@ -281,6 +281,7 @@ fn a_clip_retargeted_onto_its_own_scene_comes_back_unchanged() {
     let frames: Vec<_> = s.clip.poses.iter().take(450).copied().collect();
     let out = retarget_clip(cfg.clone(), &frames, shipped_models(), |_, _| {}).unwrap();
     let (mean, worst) = joint_error(&out, &frames, cfg.height);
+    eprintln!("own scene, faithful: joint error mean {mean:.2e} m, worst {worst:.2e} m");
     assert!(
         mean < 0.005 && worst < 0.05,
         "faithful identity error mean {mean} m, worst {worst} m"
@@ -289,6 +290,7 @@ fn a_clip_retargeted_onto_its_own_scene_comes_back_unchanged() {
     cfg.method = Method::Paper;
     let out = retarget_clip(cfg.clone(), &frames, shipped_models(), |_, _| {}).unwrap();
     let (paper, _) = joint_error(&out, &frames, cfg.height);
+    eprintln!("own scene, paper method: joint error mean {paper:.2e} m");
     assert!(paper > 4.0 * mean, "paper {paper} m vs faithful {mean} m");
 }
 
@@ -307,6 +309,7 @@ fn a_60_fps_clip_onto_its_own_scene_comes_back_unchanged_at_every_frame() {
     assert_eq!(out.len(), frames.len());
     assert!(out.iter().enumerate().all(|(i, o)| o.index == i as u64));
     let (mean, worst) = joint_error(&out, &frames, cfg.height);
+    eprintln!("own scene, 60 FPS: joint error mean {mean:.2e} m, worst {worst:.2e} m");
     assert!(
         mean < 0.005 && worst < 0.05,
         "60 FPS identity error mean {mean} m, worst {worst} m"
