@@ -1,4 +1,5 @@
-//! The per-frame pipeline on the shipped models, one thread: each decoder at batch 1/8/32, the
+//! The per-frame pipeline on the shipped models, one thread: each decoder at batch 1/8/32 and the
+//! pair in turn (as a batch runs them), the
 //! sensing stage alone (rays on both scenes, contacts, remapping, hand targets, condition), and
 //! `Session::step` whole, with p50/p99 printed from a separate timed loop.
 //!
@@ -66,8 +67,17 @@ fn pipeline(c: &mut Criterion) {
                     .unwrap()
             })
         });
+        if let (1, Some(t)) = (b, iiw.label_table()) {
+            let mut sum = vec![0.0; t.width()];
+            g.bench_function("label_sum", |bench| {
+                bench.iter(|| t.sum_into(black_box(&rows[0].ray_label_onehot), &mut sum))
+            });
+        }
         let mut out: Vec<Generated> = Vec::new();
-        m.generate(&rows, &mut out).unwrap();
+        // Both decoders in turn, as a batch runs them: each evicts the other's weights.
+        g.bench_with_input(BenchmarkId::new("pair", b), &b, |bench, _| {
+            bench.iter(|| m.generate(black_box(&rows), &mut out).unwrap())
+        });
         let iiws: Vec<f32> = out.iter().flat_map(|o| o.iiw.iter().copied()).collect();
         g.bench_with_input(BenchmarkId::new("keypose", b), &b, |bench, _| {
             bench.iter(|| {

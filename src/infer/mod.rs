@@ -9,6 +9,7 @@
 
 pub mod batcher;
 mod condition;
+pub mod fold;
 pub mod metadata;
 pub mod onnx;
 

@@ -2,6 +2,7 @@
 //! anywhere) or a native ONNX Runtime loaded at run time. The backend is process-global (ort keeps
 //! one API table per process), so it is chosen once, at start-up.
 
+use super::fold::{self, LabelTable};
 use super::metadata::DecoderMeta;
 use super::{Condition, InferError};
 use crate::scene::label::LABEL_COUNT;
@@ -14,6 +15,7 @@ use ort::session::builder::GraphOptimizationLevel;
 use ort::session::{Session, SessionInputValue};
 use ort::value::{Shape, TensorRef};
 use smallvec::SmallVec;
+use std::borrow::Cow;
 use std::path::{Path, PathBuf};
 use std::sync::{Mutex, OnceLock};
 
@@ -146,6 +148,8 @@ fn native_api(path: &Path) -> Result<ort::sys::OrtApi, String> {
 pub enum Input {
     RayPos,
     RayLabel,
+    /// E^label through the folded one-hot block: its table's sum per row (`infer::fold`).
+    RayLabelSum,
     Voxel,
     Cylinder,
     ContactBody,
@@ -161,6 +165,7 @@ impl Input {
         Some(match name {
             "ray_pos" => Input::RayPos,
             "ray_label_onehot" => Input::RayLabel,
+            fold::SUM_INPUT => Input::RayLabelSum,
             "voxel" => Input::Voxel,
             "cylinder" => Input::Cylinder,
             "contact_body" => Input::ContactBody,
@@ -195,15 +200,8 @@ impl Input {
             Input::PrevKeyPose => &KP,
             Input::RootVelHist => &RV,
             Input::Iiw => &RAYSE,
-            // z is the only input whose width comes from the model (`row_len`).
-            Input::Z => &[],
-        }
-    }
-
-    fn row_len(self, latent: usize) -> usize {
-        match self {
-            Input::Z => latent,
-            _ => self.row_shape().iter().product(),
+            // The widths of z and of the label sum come from the model (`Decoder::row_len`).
+            Input::Z | Input::RayLabelSum => &[],
         }
     }
 }
@@ -222,12 +220,34 @@ pub struct Decoder {
     pub output: String,
     pub output_len: usize,
     pub bytes: usize,
+    /// The one-hot block of E^label taken out of the graph at load, if it had one.
+    label_table: Option<LabelTable>,
     running: Mutex<Running>,
 }
 
 impl Decoder {
-    /// Load `path` on the (already initialised) backend and check its metadata and signature.
+    /// Load `path` on the (already initialised) backend and check its metadata and signature,
+    /// with E^label's one-hot block folded into a table where the graph has one (`infer::fold`).
     pub fn load(path: &Path, backend: &Backend, expect_kind: &str) -> Result<Decoder, InferError> {
+        Decoder::load_with(path, backend, expect_kind, true)
+    }
+
+    /// The graph exactly as exported, nothing folded: the reference the folded one is checked
+    /// against.
+    pub fn load_as_exported(
+        path: &Path,
+        backend: &Backend,
+        expect_kind: &str,
+    ) -> Result<Decoder, InferError> {
+        Decoder::load_with(path, backend, expect_kind, false)
+    }
+
+    fn load_with(
+        path: &Path,
+        backend: &Backend,
+        expect_kind: &str,
+        fold_labels: bool,
+    ) -> Result<Decoder, InferError> {
         init(backend)?;
         let file = path.display().to_string();
         let bad = |msg: String| InferError::Model {
@@ -263,8 +283,16 @@ impl Decoder {
                 .with_intra_op_spinning(false)
                 .map_err(|e| bad(format!("session options: {e}")))?;
         }
+        let folded = match fold_labels {
+            true => fold::fold_label_block(&bytes).map_err(bad)?,
+            false => None,
+        };
+        let (graph, label_table) = match folded {
+            Some((graph, table)) => (Cow::Owned(graph), Some(table)),
+            None => (Cow::Borrowed(bytes.as_slice()), None),
+        };
         let session = builder
-            .commit_from_memory(&bytes)
+            .commit_from_memory(&graph)
             .map_err(|e| bad(format!("cannot load the graph: {e}")))?;
         let mut inputs = Vec::new();
         for outlet in session.inputs() {
@@ -296,12 +324,32 @@ impl Decoder {
             output,
             output_len,
             bytes: bytes.len(),
+            label_table,
             running: Mutex::new(Running { session, buffers }),
         })
     }
 
+    /// Whether the graph reads `input` (the folded label sum counts as E^label).
     pub fn needs(&self, input: Input) -> bool {
-        self.inputs.iter().any(|(_, i)| *i == input)
+        let reads = |i: Input| match i {
+            Input::RayLabelSum => Input::RayLabel,
+            other => other,
+        };
+        self.inputs.iter().any(|(_, i)| reads(*i) == input)
+    }
+
+    /// E^label's one-hot block, where it was folded into a table at load.
+    pub fn label_table(&self) -> Option<&LabelTable> {
+        self.label_table.as_ref()
+    }
+
+    /// Values per row of `input`; z and the label sum take their widths from the model.
+    fn row_len(&self, input: Input) -> usize {
+        match input {
+            Input::Z => self.meta.latent_dim,
+            Input::RayLabelSum => self.label_table.as_ref().map_or(0, LabelTable::width),
+            _ => input.row_shape().iter().product(),
+        }
     }
 
     /// Run a batch. `iiw` holds the rows' Ê^IIW back to back, as the IIW decoder writes them
@@ -330,13 +378,29 @@ impl Decoder {
             .map_err(|_| err("decoder poisoned by a panic".into()))?;
         let Running { session, buffers } = &mut *guard;
         for ((_, input), buf) in self.inputs.iter().zip(buffers.iter_mut()) {
-            let len = input.row_len(latent);
+            let len = self.row_len(*input);
             buf.clear();
             buf.reserve(b * len);
             for (r, row) in rows.iter().enumerate() {
+                if let (Input::RayLabelSum, Some(t)) = (input, &self.label_table) {
+                    let x = &row.ray_label_onehot;
+                    if x.len() != t.entries() {
+                        return Err(err(format!(
+                            "row {r}: input RayLabel has {} values, the model takes {}",
+                            x.len(),
+                            t.entries()
+                        )));
+                    }
+                    let start = buf.len();
+                    buf.resize(start + len, 0.0);
+                    t.sum_into(x, &mut buf[start..]);
+                    continue;
+                }
                 let src: &[f32] = match input {
                     Input::RayPos => &row.ray_pos,
                     Input::RayLabel => &row.ray_label_onehot,
+                    // Without a table (never: the input exists only in folded graphs).
+                    Input::RayLabelSum => &[],
                     Input::Voxel => &row.voxel,
                     Input::Cylinder => &row.cylinder,
                     Input::ContactBody => &row.contact_body,
@@ -363,8 +427,10 @@ impl Decoder {
         let mut values: SmallVec<[SessionInputValue<'_>; 8]> = SmallVec::new();
         for ((name, input), buf) in self.inputs.iter().zip(buffers.iter()) {
             // [batch, row shape...]: `Shape` keeps up to four dimensions inline, no allocation.
+            let width = self.row_len(*input);
             let row: &[usize] = match input {
                 Input::Z => std::slice::from_ref(&latent),
+                Input::RayLabelSum => std::slice::from_ref(&width),
                 _ => input.row_shape(),
             };
             let shape = Shape::new(

@@ -697,3 +697,49 @@ fn numbers(v: &serde_json::Value, out: &mut Vec<f64>) {
         _ => {}
     }
 }
+
+#[test]
+fn folded_decoders_answer_as_the_exported_graphs() {
+    use crate::infer::{Condition, Decoder, IIW_FILE, KEY_POSE_FILE};
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models");
+    // Real conditions: a session's frames over a chair+desk clip.
+    let s = sample_clip(LayoutKind::ChairDesk, Split::Test, 2).unwrap();
+    let scene = Arc::new(s.scene);
+    let mut sess = Session::new(
+        SessionConfig::new(scene.clone(), scene),
+        shipped_models().info(),
+    )
+    .unwrap();
+    let mut conds: Vec<Condition> = Vec::new();
+    for p in s.clip.poses.iter().step_by(40).take(6) {
+        conds.push(sess.prepare(p).unwrap().clone());
+        let mut out = Vec::new();
+        crate::infer::Generator::generate(shipped_models(), &[conds.last().unwrap()], &mut out)
+            .unwrap();
+        sess.finish(&out[0]).unwrap();
+    }
+    let rows: Vec<&Condition> = conds.iter().collect();
+    let mut iiw = Vec::new();
+    for (file, kind) in [(IIW_FILE, "iiw"), (KEY_POSE_FILE, "keypose")] {
+        let folded = Decoder::load(&dir.join(file), &Backend::Tract, kind).unwrap();
+        let exported = Decoder::load_as_exported(&dir.join(file), &Backend::Tract, kind).unwrap();
+        assert!(folded.label_table().is_some() && exported.label_table().is_none());
+        let z: fn(&Condition) -> &[f32] = match kind {
+            "iiw" => |c| &c.z_iiw,
+            _ => |c| &c.z_key,
+        };
+        let (mut a, mut b) = (Vec::new(), Vec::new());
+        folded.run(&rows, &iiw, z, &mut a).unwrap();
+        exported.run(&rows, &iiw, z, &mut b).unwrap();
+        assert_eq!(a.len(), b.len());
+        let worst = a
+            .iter()
+            .zip(&b)
+            .map(|(x, y)| (x - y).abs())
+            .fold(0.0, f32::max);
+        let scale = b.iter().map(|y| y.abs()).fold(0.0, f32::max);
+        eprintln!("{file}: folded vs exported max |Δ| {worst:.2e} (values up to {scale:.2})");
+        assert!(worst <= 1e-5 * scale.max(1.0), "{file}: {worst}");
+        iiw = b;
+    }
+}

@@ -109,10 +109,12 @@ spec:
               exec:
                 command: ["sleep", "5"]
           # Requests drive the HPA (CPU utilisation is measured against them). Inference and the
-          # LM solve are CPU-bound; the limit keeps a replica's latency predictable.
+          # LM solve are CPU-bound; the limit keeps a replica's latency predictable. The request
+          # is the limit: the HPA's 60 streams per pod were measured on 2 whole cores, and with a
+          # smaller request its CPU target (70 % of it) would fire long before 60 streams.
           resources:
             requests:
-              cpu: "1"
+              cpu: "2"
               memory: 1Gi
             limits:
               cpu: "2"

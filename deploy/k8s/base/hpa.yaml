@@ -16,18 +16,19 @@ spec:
   minReplicas: 2
   maxReplicas: 10
   metrics:
-    # 24 streams per pod: 3/4 of the measured capacity of a 2-CPU replica (this Deployment's
-    # limit). BENCHMARKS.md, "the service under load": 32 streams x 30 FPS on 2 cores answered
-    # every frame at p99 9.5 ms (ONNX Runtime, the image's backend), 64 streams went past one
-    # frame (p99 72 ms). The quarter left covers the minute a new pod takes to be scheduled,
-    # start and receive streams (only new streams go to it). Re-measure for other pod sizes.
+    # 60 streams per pod: 3/4 of the measured capacity of a 2-CPU replica (this Deployment's
+    # request and limit). BENCHMARKS.md, "Service": on 2 cores shared with the load generator,
+    # 80 streams x 30 FPS answered every frame at p99 <= 33 ms in every run (ONNX Runtime, the
+    # image's backend; 1.40 cores); from 96 streams p99 passes one frame in some runs. The
+    # quarter left covers the minute a new pod takes to be scheduled, start and receive streams
+    # (only new streams go to it). Re-measure for other pod sizes.
     - type: Pods
       pods:
         metric:
           name: interfacerays_sessions_active
         target:
           type: AverageValue
-          averageValue: "24"
+          averageValue: "60"
     # Unary RetargetClip / REST work opens no session: CPU catches that load.
     - type: Resource
       resource:

@@ -39,10 +39,11 @@ configMapGenerator:
       # GOAWAY after 10 min: a client balancing on the headless Service re-resolves DNS and
       # finds pods added since; its open streams go on (grace 24 h, the server's default).
       - IR_MAX_CONNECTION_AGE=10m
-      # Hard cap per pod: twice the HPA's target of 24, the load at which every frame was still
-      # answered in BENCHMARKS.md (64 streams x 30 FPS, p99 72 ms). Past it a new stream is
-      # RESOURCE_EXHAUSTED with Retry-After, and a balancing client's retry lands on another pod.
-      - IR_MAX_SESSIONS=64
+      # Hard cap per pod: the load of BENCHMARKS.md's 30-minute soak on 2 cores (96 streams x
+      # 30 FPS, every frame answered, p99 per minute median 15.8 ms, 8 of 30 minutes over 33 ms),
+      # 1.6x the HPA's target of 60. Past it a new stream is RESOURCE_EXHAUSTED with Retry-After,
+      # and a balancing client's retry lands on another pod.
+      - IR_MAX_SESSIONS=96
 
 images:
   - name: interfacerays

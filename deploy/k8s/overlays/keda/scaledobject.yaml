@@ -33,8 +33,8 @@ spec:
               periodSeconds: 180
   triggers:
     # The total of open streams over the Deployment's pods; AverageValue divides it by the
-    # replica count, so the threshold is per pod: 24, 3/4 of the 32 streams that 2 cores
-    # answered at p99 9.5 ms (BENCHMARKS.md, "the service under load"). Conservative for the
+    # replica count, so the threshold is per pod: 60, 3/4 of the 80 streams that 2 cores
+    # answered at p99 <= 33 ms in every run (BENCHMARKS.md, "Service"). Conservative for the
     # production overlay's 4-CPU limit until measured on that pod size.
     - type: prometheus
       name: sessions
@@ -45,7 +45,7 @@ spec:
         # The namespace is the production overlay's; the pod pattern is the Deployment's.
         query: >-
           sum(interfacerays_sessions_active{namespace="interfacerays",pod=~"interfacerays-[a-z0-9]+-[a-z0-9]+"})
-        threshold: "24"
+        threshold: "60"
         # No open stream anywhere is a valid answer (0), not a failed query.
         ignoreNullValues: "true"
     # Unary RetargetClip / REST work opens no session: CPU, against the pods' requests.
