@@ -1,6 +1,6 @@
 //! The per-frame pipeline on the shipped models, one thread: each decoder at batch 1/8/32 and the
-//! pair in turn (as a batch runs them), the
-//! sensing stage alone (rays on both scenes, contacts, remapping, hand targets, condition), and
+//! pair in turn (as a batch runs them), the folded label table's sum for one row, the sensing
+//! stage alone (rays on both scenes, contacts, remapping, hand targets, condition), and
 //! `Session::step` whole, with p50/p99 printed from a separate timed loop.
 //!
 //! Backend from IR_BACKEND (tract | onnxruntime, with ORT_DYLIB_PATH); one per process because
@@ -55,6 +55,12 @@ fn pipeline(c: &mut Criterion) {
         sess.finish(&out[0]).unwrap();
     }
     let mut g = c.benchmark_group(format!("decoders/{backend}"));
+    if let Some(t) = m.iiw_decoder().and_then(|d| d.label_table()) {
+        let mut sum = vec![0.0; t.width()];
+        g.bench_function("label_sum", |bench| {
+            bench.iter(|| t.sum_into(black_box(&conds[0].ray_label_onehot), &mut sum))
+        });
+    }
     for b in [1usize, 8, 32] {
         let rows: Vec<&Condition> = conds.iter().take(b).collect();
         let mut flat = Vec::new();
@@ -67,12 +73,6 @@ fn pipeline(c: &mut Criterion) {
                     .unwrap()
             })
         });
-        if let (1, Some(t)) = (b, iiw.label_table()) {
-            let mut sum = vec![0.0; t.width()];
-            g.bench_function("label_sum", |bench| {
-                bench.iter(|| t.sum_into(black_box(&rows[0].ray_label_onehot), &mut sum))
-            });
-        }
         let mut out: Vec<Generated> = Vec::new();
         // Both decoders in turn, as a batch runs them: each evicts the other's weights.
         g.bench_with_input(BenchmarkId::new("pair", b), &b, |bench, _| {

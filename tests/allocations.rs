@@ -2,8 +2,9 @@
 //! sensing, the cross-session batcher, both decoders, the solve). The session's condition and
 //! the generated answer travel through the batcher in a row the session owns, and the
 //! decoders' batch buffers are their own, so a frame allocates only in its dependencies: `ort`'s
-//! wrapper (a value per decoder input and output) and tokio (a oneshot per row). A counting global allocator (this test binary only, one test, so nothing
-//! else allocates meanwhile) counts every thread's allocations.
+//! wrapper (a value per decoder input and output) and tokio (a oneshot per row). A counting
+//! global allocator (this test binary only, one test, so nothing else allocates meanwhile)
+//! counts every thread's allocations.
 //!
 //! It runs on ONNX Runtime, whose own allocations are C++ and not counted here: tract's
 //! activations are Rust allocations and would be measured instead. `.ci/run` sets

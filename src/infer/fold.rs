@@ -192,29 +192,25 @@ impl Chain {
             .chunks_exact(labels)
             .map(|m| (0..labels).fold(0, |best, l| if m[l] > m[best] { l } else { best }))
             .collect();
-        let mut full = vec![0.0f32; n * h];
+        let mut rows = vec![0.0f32; n * h];
         let mut kept = Vec::with_capacity(h * keep);
         let mut bias = b;
         for (r, wr) in w.chunks_exact(cols).enumerate() {
             kept.extend_from_slice(&wr[..keep]);
             let mut constant = 0.0f64;
             for (j, &wj) in wr[keep..].iter().enumerate() {
-                full[j * h + r] = wj / std[j];
+                rows[j * h + r] = wj / std[j];
                 constant += f64::from(wj) * f64::from(mean[j] / std[j]);
             }
             bias[r] = (f64::from(bias[r]) - constant) as f32;
         }
         // Each ray's common row moves into the bias (a ray holds exactly one label).
         let mut base = Vec::with_capacity(rays * h);
-        let mut rows = full.clone();
-        for (ray, &c) in common.iter().enumerate() {
-            let at = (ray * labels + c) * h;
-            base.extend_from_slice(&full[at..at + h]);
-            for l in 0..labels {
-                let row = (ray * labels + l) * h;
-                for k in 0..h {
-                    rows[row + k] = full[row + k] - full[at + k];
-                }
+        for (ray, &c) in rows.chunks_exact_mut(labels * h).zip(&common) {
+            let at = base.len();
+            base.extend_from_slice(&ray[c * h..(c + 1) * h]);
+            for row in ray.chunks_exact_mut(h) {
+                row.iter_mut().zip(&base[at..]).for_each(|(t, b)| *t -= b);
             }
         }
         for (r, bias) in bias.iter_mut().enumerate() {

@@ -304,6 +304,13 @@ impl Decoder {
             })?;
             inputs.push((name, input));
         }
+        if label_table.is_none() && inputs.iter().any(|(_, i)| *i == Input::RayLabelSum) {
+            return Err(bad(format!(
+                "input `{}` is the server's own, made by folding `{}`",
+                fold::SUM_INPUT,
+                fold::ONEHOT_INPUT
+            )));
+        }
         if !inputs.iter().any(|(_, i)| *i == Input::Z) {
             return Err(bad("has no `z` input".into()));
         }
@@ -399,7 +406,7 @@ impl Decoder {
                 let src: &[f32] = match input {
                     Input::RayPos => &row.ray_pos,
                     Input::RayLabel => &row.ray_label_onehot,
-                    // Without a table (never: the input exists only in folded graphs).
+                    // Handled above: `load` refuses this input without a table.
                     Input::RayLabelSum => &[],
                     Input::Voxel => &row.voxel,
                     Input::Cylinder => &row.cylinder,
