@@ -53,6 +53,11 @@ impl LabelTable {
         self.width
     }
 
+    /// The shape of one row of its sum, `[width]`.
+    pub fn shape(&self) -> &[usize] {
+        std::slice::from_ref(&self.width)
+    }
+
     /// One-hot entries the table covers (540 × 6).
     pub fn entries(&self) -> usize {
         self.common.len() * self.labels

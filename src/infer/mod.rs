@@ -3,7 +3,7 @@
 //!
 //! `retarget::Session` fills a [`Condition`] per frame from `sensing`; a [`Generator`] turns a
 //! batch of them (rows from many sessions) into Ê^IIW and p̂^key. The only implementation that
-//! ships is [`Models`] (ONNX via `ort`, tract or native ONNX Runtime); the trait exists so the
+//! ships is [`Models`] (ONNX on tract or native ONNX Runtime); the trait exists so the
 //! server can batch across sessions and tests can count calls. Blocking: run it on a dedicated
 //! thread pool, never on an async runtime thread.
 
@@ -12,6 +12,7 @@ mod condition;
 pub mod fold;
 pub mod metadata;
 pub mod onnx;
+pub mod tract;
 
 pub use condition::Condition;
 pub use metadata::DecoderMeta;

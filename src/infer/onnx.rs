@@ -1,9 +1,11 @@
-//! One ONNX decoder behind `ort`, on either backend: the pure-Rust tract backend (default, builds
-//! anywhere) or a native ONNX Runtime loaded at run time. The backend is process-global (ort keeps
-//! one API table per process), so it is chosen once, at start-up.
+//! One ONNX decoder on either backend: tract, compiled in and driven directly (the default,
+//! builds anywhere; [`super::tract`]), or a native ONNX Runtime loaded at run time behind `ort`.
+//! ONNX Runtime is process-global (ort keeps one API table per process): it is loaded once, at
+//! start-up, from one library.
 
 use super::fold::{self, LabelTable};
 use super::metadata::DecoderMeta;
+use super::tract::TractGraph;
 use super::{Condition, InferError};
 use crate::scene::label::LABEL_COUNT;
 use crate::sensing::cylinder::CYLINDER_LEN;
@@ -56,91 +58,47 @@ impl Backend {
     }
 }
 
-/// The backend this process committed to (name), or the error of the one attempt.
-static INIT: OnceLock<Result<&'static str, String>> = OnceLock::new();
+/// The outcome of loading ONNX Runtime, the one attempt per process.
+static ORT_INIT: OnceLock<Result<(), String>> = OnceLock::new();
 static ENV: OnceLock<ort::environment::Environment> = OnceLock::new();
 
-/// Select the backend for this process. Idempotent for the same backend; a different one later is
-/// an error (ort's API table cannot be swapped).
+/// Make `backend` ready in this process. tract needs nothing. ONNX Runtime is loaded by the first
+/// call, from its library; later calls reuse it, whatever library they name (ort's API table
+/// cannot be swapped).
 pub fn init(backend: &Backend) -> Result<(), InferError> {
-    let got = INIT.get_or_init(|| init_once(backend).map(|()| backend.name()));
-    match got {
-        Ok(name) if *name == backend.name() => Ok(()),
-        Ok(name) => Err(InferError::Backend(format!(
-            "this process already runs the {name} backend; {} cannot be loaded beside it",
-            backend.name()
-        ))),
-        Err(e) => Err(InferError::Backend(e.clone())),
-    }
+    let Backend::OnnxRuntime { dylib, .. } = backend else {
+        return Ok(());
+    };
+    ORT_INIT
+        .get_or_init(|| init_ort(dylib.as_deref()))
+        .clone()
+        .map_err(InferError::Backend)
 }
 
-fn init_once(backend: &Backend) -> Result<(), String> {
-    match backend {
-        Backend::Tract => {
-            ort::set_api(ort_tract::api());
-            let env = ort::init()
-                .with_name("interfacerays")
-                .build()
-                .map_err(|e| format!("tract environment: {e}"))?;
-            let _ = ENV.set(env);
-            Ok(())
-        }
-        Backend::OnnxRuntime { dylib, .. } => {
-            let path = match dylib {
-                Some(p) => p.clone(),
-                None => std::env::var_os("ORT_DYLIB_PATH").map(PathBuf::from).ok_or(
-                    "the onnxruntime backend needs --ort-dylib or ORT_DYLIB_PATH (the PyPI wheel \
-                     onnxruntime==1.31.1 ships onnxruntime/capi/libonnxruntime.so.1.31.1)",
-                )?,
-            };
-            if !path.is_file() {
-                return Err(format!(
-                    "ONNX Runtime library {} does not exist",
-                    path.display()
-                ));
-            }
-            // With `alternative-backend` compiled in (for tract), ort never fills its API table
-            // from a loaded library itself: fetch it here and hand it over.
-            ort::set_api(native_api(&path)?);
-            let env = ort::init_from(&path)
-                .map_err(|e| format!("cannot load ONNX Runtime from {}: {e}", path.display()))?
-                .with_name("interfacerays")
-                .build()
-                .map_err(|e| format!("ONNX Runtime environment: {e}"))?;
-            let _ = ENV.set(env);
-            Ok(())
-        }
+/// Load ONNX Runtime from `dylib`, else from `ORT_DYLIB_PATH`.
+fn init_ort(dylib: Option<&Path>) -> Result<(), String> {
+    let path = match dylib {
+        Some(p) => p.to_path_buf(),
+        None => std::env::var_os("ORT_DYLIB_PATH")
+            .map(PathBuf::from)
+            .ok_or(
+                "the onnxruntime backend needs --ort-dylib or ORT_DYLIB_PATH (the PyPI wheel \
+             onnxruntime==1.31.1 ships onnxruntime/capi/libonnxruntime.so.1.31.1)",
+            )?,
+    };
+    if !path.is_file() {
+        return Err(format!(
+            "ONNX Runtime library {} does not exist",
+            path.display()
+        ));
     }
-}
-
-/// The `OrtApi` table of the ONNX Runtime library at `path` (the library stays loaded).
-fn native_api(path: &Path) -> Result<ort::sys::OrtApi, String> {
-    let at = || path.display().to_string();
-    // SAFETY: loading ONNX Runtime runs its initialisers, which have no preconditions; the symbol
-    // has the C signature ONNX Runtime documents, and the returned table is copied out before the
-    // library handle is leaked (never unloaded, so its function pointers stay valid).
-    unsafe {
-        let lib =
-            libloading::Library::new(path).map_err(|e| format!("cannot load {}: {e}", at()))?;
-        let get: libloading::Symbol<unsafe extern "C" fn() -> *const ort::sys::OrtApiBase> = lib
-            .get(b"OrtGetApiBase")
-            .map_err(|e| format!("{}: not ONNX Runtime ({e})", at()))?;
-        let base = get();
-        if base.is_null() {
-            return Err(format!("{}: OrtGetApiBase returned null", at()));
-        }
-        let api = ((*base).GetApi)(ort::sys::ORT_API_VERSION);
-        if api.is_null() {
-            return Err(format!(
-                "{}: does not offer ONNX Runtime API version {} (use onnxruntime 1.31)",
-                at(),
-                ort::sys::ORT_API_VERSION
-            ));
-        }
-        let table = std::ptr::read(api);
-        std::mem::forget(lib);
-        Ok(table)
-    }
+    let env = ort::init_from(&path)
+        .map_err(|e| format!("cannot load ONNX Runtime from {}: {e}", path.display()))?
+        .with_name("interfacerays")
+        .build()
+        .map_err(|e| format!("ONNX Runtime environment: {e}"))?;
+    let _ = ENV.set(env);
+    Ok(())
 }
 
 /// A decoder input, by the name the training package exports (`ModelConfig.input_names`).
@@ -206,8 +164,58 @@ impl Input {
     }
 }
 
+/// A decoder graph loaded on its backend.
+enum Graph {
+    Ort(Session),
+    Tract(Box<TractGraph>),
+}
+
+impl Graph {
+    /// Load the ONNX graph `bytes` on `backend`; with its input names (in its order) and its
+    /// first output's name.
+    fn open(bytes: &[u8], backend: &Backend) -> Result<(Graph, Vec<String>, String), String> {
+        let threads = match backend {
+            Backend::Tract => {
+                let g =
+                    TractGraph::load(bytes).map_err(|e| format!("cannot load the graph: {e}"))?;
+                let (inputs, output) = (g.inputs().to_vec(), g.output().to_string());
+                return Ok((Graph::Tract(Box::new(g)), inputs, output));
+            }
+            Backend::OnnxRuntime { threads, .. } => (*threads).max(1),
+        };
+        let env = ENV
+            .get()
+            .ok_or("the inference backend is not initialised")?;
+        let options = |e: ort::Error| format!("session options: {e}");
+        let session = Session::builder(env)
+            .map_err(options)?
+            .with_optimization_level(GraphOptimizationLevel::Level3)
+            .map_err(|e| options(e.into()))?
+            .with_intra_threads(threads)
+            .map_err(|e| options(e.into()))?
+            .with_inter_threads(1)
+            .map_err(|e| options(e.into()))?
+            // Spinning threads steal the cores the solver and other sessions need.
+            .with_intra_op_spinning(false)
+            .map_err(|e| options(e.into()))?
+            .commit_from_memory(bytes)
+            .map_err(|e| format!("cannot load the graph: {e}"))?;
+        let inputs = session
+            .inputs()
+            .iter()
+            .map(|o| o.name().to_string())
+            .collect();
+        let output = session
+            .outputs()
+            .first()
+            .map(|o| o.name().to_string())
+            .ok_or("has no output")?;
+        Ok((Graph::Ort(session), inputs, output))
+    }
+}
+
 struct Running {
-    session: Session,
+    graph: Graph,
     /// One batch buffer per input, reused across runs.
     buffers: Vec<Vec<f32>>,
 }
@@ -262,27 +270,6 @@ impl Decoder {
                 meta.kind
             )));
         }
-        let threads = match backend {
-            Backend::OnnxRuntime { threads, .. } => (*threads).max(1),
-            Backend::Tract => 1,
-        };
-        let env = ENV
-            .get()
-            .ok_or_else(|| bad("the inference backend is not initialised".into()))?;
-        let session = Session::builder(env)
-            .and_then(|b| {
-                b.with_optimization_level(GraphOptimizationLevel::Level3)
-                    .map_err(Into::into)
-            })
-            .and_then(|b| b.with_intra_threads(threads).map_err(Into::into))
-            .and_then(|b| b.with_inter_threads(1).map_err(Into::into));
-        let mut builder = session.map_err(|e| bad(format!("session options: {e}")))?;
-        if matches!(backend, Backend::OnnxRuntime { .. }) {
-            // Spinning threads steal the cores the solver and other sessions need.
-            builder = builder
-                .with_intra_op_spinning(false)
-                .map_err(|e| bad(format!("session options: {e}")))?;
-        }
         let folded = match fold_labels {
             true => fold::fold_label_block(&bytes).map_err(bad)?,
             false => None,
@@ -291,12 +278,9 @@ impl Decoder {
             Some((graph, table)) => (Cow::Owned(graph), Some(table)),
             None => (Cow::Borrowed(bytes.as_slice()), None),
         };
-        let session = builder
-            .commit_from_memory(&graph)
-            .map_err(|e| bad(format!("cannot load the graph: {e}")))?;
+        let (graph, names, output) = Graph::open(&graph, backend).map_err(bad)?;
         let mut inputs = Vec::new();
-        for outlet in session.inputs() {
-            let name = outlet.name().to_string();
+        for name in names {
             let input = Input::from_name(&name).ok_or_else(|| {
                 bad(format!(
                     "unknown input `{name}` (not a feature this server computes)"
@@ -314,11 +298,6 @@ impl Decoder {
         if !inputs.iter().any(|(_, i)| *i == Input::Z) {
             return Err(bad("has no `z` input".into()));
         }
-        let output = session
-            .outputs()
-            .first()
-            .map(|o| o.name().to_string())
-            .ok_or_else(|| bad("has no output".into()))?;
         let output_len = match expect_kind {
             "iiw" => RAY_COUNT * EFFECTOR_COUNT,
             _ => KEY_POSE_LEN,
@@ -332,7 +311,7 @@ impl Decoder {
             output_len,
             bytes: bytes.len(),
             label_table,
-            running: Mutex::new(Running { session, buffers }),
+            running: Mutex::new(Running { graph, buffers }),
         })
     }
 
@@ -383,7 +362,7 @@ impl Decoder {
             .running
             .lock()
             .map_err(|_| err("decoder poisoned by a panic".into()))?;
-        let Running { session, buffers } = &mut *guard;
+        let Running { graph, buffers } = &mut *guard;
         for ((_, input), buf) in self.inputs.iter().zip(buffers.iter_mut()) {
             let len = self.row_len(*input);
             buf.clear();
@@ -429,39 +408,53 @@ impl Decoder {
                 }
             }
         }
-        // Positional, in the session's own input order (`inputs` was read from it): no names
-        // to look up, and the values on the stack.
-        let mut values: SmallVec<[SessionInputValue<'_>; 8]> = SmallVec::new();
-        for ((name, input), buf) in self.inputs.iter().zip(buffers.iter()) {
-            // [batch, row shape...]: `Shape` keeps up to four dimensions inline, no allocation.
-            let width = self.row_len(*input);
-            let row: &[usize] = match input {
-                Input::Z => std::slice::from_ref(&latent),
-                Input::RayLabelSum => std::slice::from_ref(&width),
-                _ => input.row_shape(),
-            };
-            let shape = Shape::new(
-                std::iter::once(b)
-                    .chain(row.iter().copied())
-                    .map(|d| d as i64),
-            );
-            let t = TensorRef::from_array_view((shape, buf.as_slice()))
-                .map_err(|e| err(format!("input {name}: {e}")))?;
-            values.push(t.into());
+        let shapes = self.inputs.iter().map(|(_, input)| match input {
+            Input::Z => std::slice::from_ref(&latent),
+            Input::RayLabelSum => self.label_table.as_ref().map_or(&[][..], LabelTable::shape),
+            _ => input.row_shape(),
+        });
+        match graph {
+            Graph::Tract(g) => {
+                g.run(b, shapes.zip(buffers.iter().map(Vec::as_slice)), out)
+                    .map_err(|e| err(format!("inference failed: {e}")))?;
+            }
+            Graph::Ort(session) => {
+                run_ort(session, b, shapes.zip(buffers.iter()), out)
+                    .map_err(|e| err(format!("inference failed: {e}")))?;
+            }
         }
-        let outputs = session
-            .run(&values[..])
-            .map_err(|e| err(format!("inference failed: {e}")))?;
-        let (shape, data) = outputs[0]
-            .try_extract_tensor::<f32>()
-            .map_err(|e| err(format!("output {}: {e}", self.output)))?;
-        if data.len() != b * self.output_len {
+        if out.len() != b * self.output_len {
             return Err(err(format!(
-                "output {} has shape {shape:?}, expected {b} × {}",
-                self.output, self.output_len
+                "output {} has {} values, expected {b} × {}",
+                self.output,
+                out.len(),
+                self.output_len
             )));
         }
-        out.extend_from_slice(data);
         Ok(())
     }
+}
+
+/// One batch on ONNX Runtime: inputs positional, in the session's own order (no names to look
+/// up), their values borrowed; the first output appended to `out`.
+fn run_ort<'a>(
+    session: &mut Session,
+    rows: usize,
+    inputs: impl Iterator<Item = (&'a [usize], &'a Vec<f32>)>,
+    out: &mut Vec<f32>,
+) -> Result<(), ort::Error> {
+    let mut values: SmallVec<[SessionInputValue<'_>; 8]> = SmallVec::new();
+    for (row, buf) in inputs {
+        // [batch, row shape...]: `Shape` keeps up to four dimensions inline, no allocation.
+        let shape = Shape::new(
+            std::iter::once(rows)
+                .chain(row.iter().copied())
+                .map(|d| d as i64),
+        );
+        values.push(TensorRef::from_array_view((shape, buf.as_slice()))?.into());
+    }
+    let outputs = session.run(&values[..])?;
+    let (_, data) = outputs[0].try_extract_tensor::<f32>()?;
+    out.extend_from_slice(data);
+    Ok(())
 }

@@ -698,36 +698,49 @@ fn numbers(v: &serde_json::Value, out: &mut Vec<f64>) {
     }
 }
 
-#[test]
-fn folded_decoders_answer_as_the_exported_graphs() {
-    use crate::infer::{Condition, Decoder, IIW_FILE, KEY_POSE_FILE};
-    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models");
-    // Real conditions: a session's frames over a chair+desk clip.
-    let s = sample_clip(LayoutKind::ChairDesk, Split::Test, 2).unwrap();
+/// Real conditions: a session's frames (every `step`-th, `n` of them) over the chair+desk test
+/// clip of `seed`, onto its own scene, stepped with the shipped models.
+fn real_conditions(seed: u64, step: usize, n: usize) -> Vec<crate::infer::Condition> {
+    let s = sample_clip(LayoutKind::ChairDesk, Split::Test, seed).unwrap();
     let scene = Arc::new(s.scene);
     let mut sess = Session::new(
         SessionConfig::new(scene.clone(), scene),
         shipped_models().info(),
     )
     .unwrap();
-    let mut conds: Vec<Condition> = Vec::new();
-    for p in s.clip.poses.iter().step_by(40).take(6) {
-        conds.push(sess.prepare(p).unwrap().clone());
+    let mut conds = Vec::new();
+    for p in s.clip.poses.iter().step_by(step).take(n) {
+        let c = sess.prepare(p).unwrap().clone();
         let mut out = Vec::new();
-        crate::infer::Generator::generate(shipped_models(), &[conds.last().unwrap()], &mut out)
-            .unwrap();
+        crate::infer::Generator::generate(shipped_models(), &[&c], &mut out).unwrap();
         sess.finish(&out[0]).unwrap();
+        conds.push(c);
     }
+    conds
+}
+
+/// The shipped decoder files in the order a batch runs them, each with its kind and its latent.
+type ZOf = fn(&crate::infer::Condition) -> &[f32];
+fn shipped_decoder_files() -> [(std::path::PathBuf, &'static str, ZOf); 2] {
+    use crate::infer::{IIW_FILE, KEY_POSE_FILE};
+    let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("assets/models");
+    [
+        (dir.join(IIW_FILE), "iiw", |c| &c.z_iiw),
+        (dir.join(KEY_POSE_FILE), "keypose", |c| &c.z_key),
+    ]
+}
+
+#[test]
+fn folded_decoders_answer_as_the_exported_graphs() {
+    use crate::infer::{Condition, Decoder};
+    let conds = real_conditions(2, 40, 6);
     let rows: Vec<&Condition> = conds.iter().collect();
     let mut iiw = Vec::new();
-    for (file, kind) in [(IIW_FILE, "iiw"), (KEY_POSE_FILE, "keypose")] {
-        let folded = Decoder::load(&dir.join(file), &Backend::Tract, kind).unwrap();
-        let exported = Decoder::load_as_exported(&dir.join(file), &Backend::Tract, kind).unwrap();
+    for (path, kind, z) in shipped_decoder_files() {
+        let file = path.file_name().unwrap().to_string_lossy();
+        let folded = Decoder::load(&path, &Backend::Tract, kind).unwrap();
+        let exported = Decoder::load_as_exported(&path, &Backend::Tract, kind).unwrap();
         assert!(folded.label_table().is_some() && exported.label_table().is_none());
-        let z: fn(&Condition) -> &[f32] = match kind {
-            "iiw" => |c| &c.z_iiw,
-            _ => |c| &c.z_key,
-        };
         let (mut a, mut b) = (Vec::new(), Vec::new());
         folded.run(&rows, &iiw, z, &mut a).unwrap();
         exported.run(&rows, &iiw, z, &mut b).unwrap();
@@ -741,5 +754,35 @@ fn folded_decoders_answer_as_the_exported_graphs() {
         eprintln!("{file}: folded vs exported max |Δ| {worst:.2e} (values up to {scale:.2})");
         assert!(worst <= 1e-5 * scale.max(1.0), "{file}: {worst}");
         iiw = b;
+    }
+}
+
+/// tract runs batch 1 on a plan of its own (`infer::tract`): a row answered alone must be the row
+/// answered inside a batch, bit for bit, or a streamed session would drift from a stepped one.
+#[test]
+fn a_row_alone_answers_as_inside_a_batch_on_tract() {
+    use crate::infer::{Condition, Decoder};
+    let conds = real_conditions(3, 50, 5);
+    let rows: Vec<&Condition> = conds.iter().collect();
+    let mut iiw = Vec::new();
+    for (path, kind, z) in shipped_decoder_files() {
+        let file = path.file_name().unwrap().to_string_lossy();
+        let d = Decoder::load(&path, &Backend::Tract, kind).unwrap();
+        let mut batch = Vec::new();
+        d.run(&rows, &iiw, z, &mut batch).unwrap();
+        let n = d.output_len;
+        for (r, row) in rows.iter().enumerate() {
+            let mut alone = Vec::new();
+            let w = crate::sensing::rays::RAY_COUNT * crate::skeleton::EFFECTOR_COUNT;
+            let row_iiw = iiw.get(r * w..(r + 1) * w).unwrap_or(&[]);
+            d.run(std::slice::from_ref(row), row_iiw, z, &mut alone)
+                .unwrap();
+            assert!(
+                alone == batch[r * n..(r + 1) * n],
+                "{file}: row {r} alone differs from its answer in a batch of {}",
+                rows.len()
+            );
+        }
+        iiw = batch;
     }
 }

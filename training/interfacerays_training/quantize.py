@@ -16,7 +16,9 @@ Which layers (`LAYERS`, by the weight names of models.py): the IIW decoder whole
 decoder not at all by default. With its first encoder layers in int8 (`encoders`: G.0 and I.0,
 61 % of its weights) the faithful method's FS on the paired set rose 15 %, with every layer
 (`all`) the paper method's FS on the test set 16 % and its FMD 6 % (assets/models/MODEL_CARD.md
-"Int8": no choice kept every docs/EVAL.md metric within 2 %, so none ships).
+"Int8": no choice kept every docs/EVAL.md metric within 2 %, so none ships). Dynamic scales also
+make a row's answer depend on the rows batched with it, which a batching server cannot take;
+`bench/int8_check.py` measures that and the static (calibrated) alternative.
 """
 
 from __future__ import annotations
