@@ -5,10 +5,11 @@
 //! Why batch 1 has its own plan: with the batch axis left symbolic, tract picks its matrix
 //! kernels and sizes its scratch at run time; with every shape known it does so once, at load.
 //! Measured on the shipped pair (2-core AMD EPYC guest, both decoders in turn, BENCHMARKS.md
-//! "tract driven directly"): batch 1 0.42 → 0.33 ms, batch 8 1.88 → 1.67 ms. Batch 1 is every
-//! `Session::step` (the CLI, the evaluation, REST clips) and a lone stream; a plan per larger
-//! size would hold another copy of the packed weights (about 15 MB a pair) for a smaller gain.
-//! Both plans give the same answers, bit for bit (`retarget::tests`).
+//! "fifth sitting: tract driven directly"): batch 1 0.42 → 0.33 ms, batch 8 1.88 → 1.67 ms.
+//! Batch 1 is every `Session::step` (the CLI, the evaluation, REST clips) and a lone stream; a
+//! plan per larger size would hold another copy of the packed weights (7.5 MB for the IIW
+//! decoder alone) for a smaller gain. Both plans give the same answers, bit for bit
+//! (`retarget::tests::a_row_alone_answers_as_inside_a_batch_on_tract`).
 
 use std::collections::HashMap;
 use std::sync::Arc;
