@@ -277,13 +277,23 @@ impl Chain {
         g.value_info.retain(|v| !old.contains(&v.name));
         let input = g.input.iter_mut().find(|i| i.name == ONEHOT_INPUT);
         if let Some(i) = input {
-            *i = sum_input(width);
+            *i = sum_input(batch_dim(i), width);
         }
     }
 }
 
-/// `[batch, width]` float, the batch axis named as the exporter names it.
-fn sum_input(width: usize) -> ValueInfoProto {
+/// The first (batch) dimension `input` declares, as the exporter named it.
+fn batch_dim(input: &ValueInfoProto) -> Dimension {
+    let declared = match input.r#type.as_ref().and_then(|t| t.value.as_ref()) {
+        Some(Value::TensorType(t)) => t.shape.as_ref().and_then(|s| s.dim.first()).cloned(),
+        _ => None,
+    };
+    declared.unwrap_or_default()
+}
+
+/// `[batch, width]` float, `batch` the one-hot input's own first dimension, so that every input
+/// of the graph names its batch axis alike.
+fn sum_input(batch: Dimension, width: usize) -> ValueInfoProto {
     let dim = |v| Dimension {
         value: Some(v),
         ..Default::default()
@@ -294,10 +304,7 @@ fn sum_input(width: usize) -> ValueInfoProto {
             value: Some(Value::TensorType(Tensor {
                 elem_type: FLOAT,
                 shape: Some(TensorShapeProto {
-                    dim: vec![
-                        dim(dimension::Value::DimParam("batch".into())),
-                        dim(dimension::Value::DimValue(width as i64)),
-                    ],
+                    dim: vec![batch, dim(dimension::Value::DimValue(width as i64))],
                 }),
             })),
             ..Default::default()
@@ -385,7 +392,11 @@ mod tests {
     const N: usize = RAYS * LABELS;
 
     fn input(name: &str, dims: &[i64]) -> ValueInfoProto {
-        let mut v = sum_input(0);
+        let batch = Dimension {
+            value: Some(dimension::Value::DimParam("n".into())),
+            ..Default::default()
+        };
+        let mut v = sum_input(batch, 0);
         v.name = name.into();
         if let Some(Value::TensorType(t)) = v.r#type.as_mut().and_then(|t| t.value.as_mut()) {
             let shape = t.shape.as_mut().unwrap();
@@ -520,6 +531,11 @@ mod tests {
         let g = ModelProto::decode(bytes.as_slice()).unwrap().graph.unwrap();
         let names: Vec<&str> = g.input.iter().map(|i| i.name.as_str()).collect();
         assert_eq!(names, ["pos", SUM_INPUT]);
+        assert_eq!(
+            batch_dim(&g.input[1]),
+            batch_dim(&g.input[0]),
+            "the sum names its batch axis as the other inputs do"
+        );
         let ops: Vec<&str> = g.node.iter().map(|n| n.op_type.as_str()).collect();
         assert_eq!(ops, ["Concat", "Gemm", "Add"]);
         assert_eq!(g.node[0].input, ["pos"]);

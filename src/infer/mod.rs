@@ -12,7 +12,7 @@ mod condition;
 pub mod fold;
 pub mod metadata;
 pub mod onnx;
-pub mod tract;
+mod tract;
 
 pub use condition::Condition;
 pub use metadata::DecoderMeta;

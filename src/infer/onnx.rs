@@ -1,5 +1,5 @@
 //! One ONNX decoder on either backend: tract, compiled in and driven directly (the default,
-//! builds anywhere; [`super::tract`]), or a native ONNX Runtime loaded at run time behind `ort`.
+//! builds anywhere; `infer/tract.rs`), or a native ONNX Runtime loaded at run time behind `ort`.
 //! ONNX Runtime is process-global (ort keeps one API table per process): it is loaded once, at
 //! start-up, from one library.
 
@@ -329,13 +329,68 @@ impl Decoder {
         self.label_table.as_ref()
     }
 
-    /// Values per row of `input`; z and the label sum take their widths from the model.
-    fn row_len(&self, input: Input) -> usize {
+    /// The shape of one row of `input`; z and the label sum take theirs from the model.
+    fn row_shape(&self, input: Input) -> &[usize] {
         match input {
-            Input::Z => self.meta.latent_dim,
-            Input::RayLabelSum => self.label_table.as_ref().map_or(0, LabelTable::width),
-            _ => input.row_shape().iter().product(),
+            Input::Z => std::slice::from_ref(&self.meta.latent_dim),
+            // `load` refuses this input without a table.
+            Input::RayLabelSum => self.label_table.as_ref().map_or(&[0], LabelTable::shape),
+            _ => input.row_shape(),
         }
+    }
+
+    /// The batch's values of `input`, row after row, into `buf`.
+    fn pack(
+        &self,
+        input: Input,
+        rows: &[&Condition],
+        iiw: &[f32],
+        z: impl Fn(&Condition) -> &[f32],
+        buf: &mut Vec<f32>,
+    ) -> Result<(), String> {
+        let len: usize = self.row_shape(input).iter().product();
+        buf.clear();
+        buf.reserve(rows.len() * len);
+        for (r, row) in rows.iter().enumerate() {
+            let src: &[f32] = match input {
+                Input::RayLabelSum => {
+                    let (x, start) = (&row.ray_label_onehot, buf.len());
+                    // `load` refuses this input without a table.
+                    let t = self.label_table.as_ref().ok_or("no label table")?;
+                    if x.len() != t.entries() {
+                        return Err(format!(
+                            "row {r}: input RayLabel has {} values, the model takes {}",
+                            x.len(),
+                            t.entries()
+                        ));
+                    }
+                    buf.resize(start + len, 0.0);
+                    t.sum_into(x, &mut buf[start..]);
+                    continue;
+                }
+                Input::RayPos => &row.ray_pos,
+                Input::RayLabel => &row.ray_label_onehot,
+                Input::Voxel => &row.voxel,
+                Input::Cylinder => &row.cylinder,
+                Input::ContactBody => &row.contact_body,
+                Input::ContactFurniture => &row.contact_furniture_onehot,
+                Input::PrevKeyPose => &row.prev_key_pose,
+                Input::RootVelHist => &row.root_vel_hist,
+                Input::Iiw => iiw.get(r * len..(r + 1) * len).unwrap_or(&[]),
+                Input::Z => z(row),
+            };
+            if input == Input::Z && src.is_empty() {
+                buf.resize(buf.len() + len, 0.0); // z = 0: the deterministic default
+            } else if src.len() != len {
+                return Err(format!(
+                    "row {r}: input {input:?} has {} values, the model takes {len}",
+                    src.len()
+                ));
+            } else {
+                buf.extend_from_slice(src);
+            }
+        }
+        Ok(())
     }
 
     /// Run a batch. `iiw` holds the rows' Ê^IIW back to back, as the IIW decoder writes them
@@ -353,7 +408,6 @@ impl Decoder {
         if b == 0 {
             return Ok(());
         }
-        let latent = self.meta.latent_dim;
         let err = |msg: String| InferError::Run {
             file: self.file.display().to_string(),
             msg,
@@ -364,65 +418,15 @@ impl Decoder {
             .map_err(|_| err("decoder poisoned by a panic".into()))?;
         let Running { graph, buffers } = &mut *guard;
         for ((_, input), buf) in self.inputs.iter().zip(buffers.iter_mut()) {
-            let len = self.row_len(*input);
-            buf.clear();
-            buf.reserve(b * len);
-            for (r, row) in rows.iter().enumerate() {
-                if let (Input::RayLabelSum, Some(t)) = (input, &self.label_table) {
-                    let x = &row.ray_label_onehot;
-                    if x.len() != t.entries() {
-                        return Err(err(format!(
-                            "row {r}: input RayLabel has {} values, the model takes {}",
-                            x.len(),
-                            t.entries()
-                        )));
-                    }
-                    let start = buf.len();
-                    buf.resize(start + len, 0.0);
-                    t.sum_into(x, &mut buf[start..]);
-                    continue;
-                }
-                let src: &[f32] = match input {
-                    Input::RayPos => &row.ray_pos,
-                    Input::RayLabel => &row.ray_label_onehot,
-                    // Handled above: `load` refuses this input without a table.
-                    Input::RayLabelSum => &[],
-                    Input::Voxel => &row.voxel,
-                    Input::Cylinder => &row.cylinder,
-                    Input::ContactBody => &row.contact_body,
-                    Input::ContactFurniture => &row.contact_furniture_onehot,
-                    Input::PrevKeyPose => &row.prev_key_pose,
-                    Input::RootVelHist => &row.root_vel_hist,
-                    Input::Iiw => iiw.get(r * len..(r + 1) * len).unwrap_or(&[]),
-                    Input::Z => z(row),
-                };
-                if *input == Input::Z && src.is_empty() {
-                    buf.resize(buf.len() + len, 0.0); // z = 0: the deterministic default
-                } else if src.len() != len {
-                    return Err(err(format!(
-                        "row {r}: input {input:?} has {} values, the model takes {len}",
-                        src.len()
-                    )));
-                } else {
-                    buf.extend_from_slice(src);
-                }
-            }
+            self.pack(*input, rows, iiw, &z, buf).map_err(err)?;
         }
-        let shapes = self.inputs.iter().map(|(_, input)| match input {
-            Input::Z => std::slice::from_ref(&latent),
-            Input::RayLabelSum => self.label_table.as_ref().map_or(&[][..], LabelTable::shape),
-            _ => input.row_shape(),
-        });
-        match graph {
-            Graph::Tract(g) => {
-                g.run(b, shapes.zip(buffers.iter().map(Vec::as_slice)), out)
-                    .map_err(|e| err(format!("inference failed: {e}")))?;
-            }
-            Graph::Ort(session) => {
-                run_ort(session, b, shapes.zip(buffers.iter()), out)
-                    .map_err(|e| err(format!("inference failed: {e}")))?;
-            }
-        }
+        let shapes = self.inputs.iter().map(|(_, input)| self.row_shape(*input));
+        let inputs = shapes.zip(buffers.iter().map(Vec::as_slice));
+        let ran = match graph {
+            Graph::Tract(g) => g.run(b, inputs, out).map_err(|e| e.to_string()),
+            Graph::Ort(session) => run_ort(session, b, inputs, out).map_err(|e| e.to_string()),
+        };
+        ran.map_err(|e| err(format!("inference failed: {e}")))?;
         if out.len() != b * self.output_len {
             return Err(err(format!(
                 "output {} has {} values, expected {b} × {}",
@@ -440,7 +444,7 @@ impl Decoder {
 fn run_ort<'a>(
     session: &mut Session,
     rows: usize,
-    inputs: impl Iterator<Item = (&'a [usize], &'a Vec<f32>)>,
+    inputs: impl Iterator<Item = (&'a [usize], &'a [f32])>,
     out: &mut Vec<f32>,
 ) -> Result<(), ort::Error> {
     let mut values: SmallVec<[SessionInputValue<'_>; 8]> = SmallVec::new();
@@ -451,7 +455,7 @@ fn run_ort<'a>(
                 .chain(row.iter().copied())
                 .map(|d| d as i64),
         );
-        values.push(TensorRef::from_array_view((shape, buf.as_slice()))?.into());
+        values.push(TensorRef::from_array_view((shape, buf))?.into());
     }
     let outputs = session.run(&values[..])?;
     let (_, data) = outputs[0].try_extract_tensor::<f32>()?;

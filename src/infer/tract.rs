@@ -4,9 +4,9 @@
 //!
 //! Why batch 1 has its own plan: with the batch axis left symbolic, tract picks its matrix
 //! kernels and sizes its scratch at run time; with every shape known it does so once, at load.
-//! Measured on the shipped pair (2-core AMD EPYC guest, both decoders in turn, BENCHMARKS.md
-//! "fifth sitting: tract driven directly"): batch 1 0.42 → 0.33 ms, batch 8 1.88 → 1.67 ms.
-//! Batch 1 is every `Session::step` (the CLI, the evaluation, REST clips) and a lone stream; a
+//! Measured on the shipped pair (2-core AMD EPYC guest, both decoders in turn, `decoders/tract/
+//! pair/1`, BENCHMARKS.md "fifth sitting: tract driven directly"): 514–565 → 422–438 µs through
+//! the shim and this way. Batch 1 is every `Session::step` (the CLI, the evaluation, REST clips) and a lone stream; a
 //! plan per larger size would hold another copy of the packed weights (7.5 MB for the IIW
 //! decoder alone) for a smaller gain. Both plans give the same answers, bit for bit
 //! (`retarget::tests::a_row_alone_answers_as_inside_a_batch_on_tract`).
@@ -15,16 +15,14 @@ use std::collections::HashMap;
 use std::sync::Arc;
 use tract_onnx::prelude::*;
 
-/// The symbol the exporter names the batch axis with (`dynamic_axes` in the training package).
-const BATCH: &str = "batch";
-
 /// A loaded graph: its plans.
 pub struct TractGraph {
     /// Any batch size: a fresh run state per batch (keeping one between runs made batches of 16
     /// and 32 rows 1–3 % slower).
     any: Arc<TypedSimplePlan>,
-    /// Batch 1, its run state kept between runs (8 % faster than a fresh one).
-    one: TypedSimpleState,
+    /// Batch 1, its run state kept between runs (8 % faster than a fresh one); `None` where the
+    /// graph's batch axis is not symbolic (a graph exported for one batch size).
+    one: Option<TypedSimpleState>,
     inputs: Vec<String>,
     output: String,
 }
@@ -50,11 +48,24 @@ impl TractGraph {
                     .to_string()
             })
             .ok_or_else(|| anyhow::anyhow!("the graph has no output"))?;
-        let batch = typed.symbols.sym(BATCH);
-        let one = typed.set_symbols(&HashMap::from([(batch, TDim::Val(1))]))?;
+        // The batch axis: the first input's first dimension, whatever the exporter named it.
+        let batch = match typed.input_outlets()?.first() {
+            Some(&o) => match typed.outlet_fact(o)?.shape.first() {
+                Some(TDim::Sym(s)) => Some(s.clone()),
+                _ => None,
+            },
+            None => None,
+        };
+        let one = match batch {
+            Some(b) => {
+                let one = typed.set_symbols(&HashMap::from([(b, TDim::Val(1))]))?;
+                Some(one.into_optimized()?.into_runnable()?.spawn()?)
+            }
+            None => None,
+        };
         Ok(TractGraph {
             any: typed.into_optimized()?.into_runnable()?,
-            one: one.into_optimized()?.into_runnable()?.spawn()?,
+            one,
             inputs,
             output,
         })
@@ -84,8 +95,8 @@ impl TractGraph {
                 Ok(Tensor::from_shape(&shape, data)?.into_tvalue())
             })
             .collect::<TractResult<TVec<TValue>>>()?;
-        let outputs = match rows {
-            1 => self.one.run(values)?,
+        let outputs = match (&mut self.one, rows) {
+            (Some(one), 1) => one.run(values)?,
             _ => self.any.run(values)?,
         };
         let first = outputs
